@@ -22,6 +22,7 @@ bondsim_add_library(dae
     src/compiler/event_lowering.cpp
     src/compiler/structural_analysis.cpp
     src/compiler/trivial_elimination.cpp
+    src/compiler/output_partition.cpp
     src/compiler/compile_steps.cpp
     src/compiler/compile_model.cpp
     src/compiler/compiled_model.cpp

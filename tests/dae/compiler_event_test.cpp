@@ -13,6 +13,14 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kSector = kPi / 3;
 
+// these models feed their discontinuities to outputs only, which the output partition would
+// evaluate directly; the events are what is tested here
+CompileOptions withEvents() {
+  CompileOptions o;
+  o.partitionOutputs = false;
+  return o;
+}
+
 // integral of mod(u, P) from 0 to u for u >= 0 (whole teeth plus the partial one)
 double sawArea(double u) {
   const double n = std::floor(u / kSector);
@@ -22,7 +30,7 @@ double sawArea(double u) {
 
 TEST(CompilerEvents, RotatingAngleThroughModSwitchesSectorsAtTheRoots) {
   const double omega = 2.0, end = 5.0;
-  const Trace trace = runModel(rotatingSawtooth(omega), tightOptions(end, 0.05));
+  const Trace trace = runModel(rotatingSawtooth(omega), tightOptions(end, 0.05), withEvents());
   // sector boundaries of theta + pi/6 crossed: floor((omega T + pi/6) / (pi/3)) = 10
   EXPECT_EQ(trace.result.events, 10);
   EXPECT_EQ(trace.result.run.statistics.rootEvents, 10);
@@ -39,7 +47,7 @@ TEST(CompilerEvents, RotatingAngleThroughModSwitchesSectorsAtTheRoots) {
 
 TEST(CompilerEvents, NegativeRotationFollowsCFmodAroundZero) {
   const double omega = -2.0, end = 5.0;
-  const Trace trace = runModel(rotatingSawtooth(omega), tightOptions(end, 0.05));
+  const Trace trace = runModel(rotatingSawtooth(omega), tightOptions(end, 0.05), withEvents());
   // u runs from pi/6 down to pi/6 - 10; fmod jumps at -pi/3, ..., -9 pi/3 but not at 0
   EXPECT_EQ(trace.result.events, 9);
   for (std::size_t i = 0; i < trace.time.size(); ++i) {
@@ -64,7 +72,7 @@ bondgraph::Model switchedInput() {
 }
 
 TEST(CompilerEvents, FloorComparisonAndAbsAreHeldBetweenRoots) {
-  const Trace trace = runModel(switchedInput(), tightOptions(2.3, 0.1));
+  const Trace trace = runModel(switchedInput(), tightOptions(2.3, 0.1), withEvents());
   // roots: t = 1.2 (comparison), 0.5, 1, 1.5, 2 (floor), 0.7 (abs)
   EXPECT_EQ(trace.result.events, 6);
   const double t = trace.time.back();
@@ -75,8 +83,8 @@ TEST(CompilerEvents, FloorComparisonAndAbsAreHeldBetweenRoots) {
 }
 
 TEST(CompilerEvents, EventModelJacobianMatchesFiniteDifferences) {
-  EXPECT_EQ(jacobianMismatches(compileModel(switchedInput()), 0.2), "");
-  EXPECT_EQ(compileModel(switchedInput()).info().eventFunctions,
+  EXPECT_EQ(jacobianMismatches(compileModel(switchedInput(), withEvents()), 0.2), "");
+  EXPECT_EQ(compileModel(switchedInput(), withEvents()).info().eventFunctions,
             4u);  // comparison 1, floor 2, abs 1
 }
 
@@ -89,7 +97,7 @@ namespace {
 TEST(CompilerEvents, StartSectorComesFromConsistentValuesWithOrWithoutElimination) {
   // theta0 = 0.8 puts theta + pi/6 in sector 1; the mod argument is a gain's (algebraic) output
   for (bool eliminate : {true, false}) {
-    CompileOptions compile;
+    CompileOptions compile = withEvents();
     compile.eliminateTrivialEquations = eliminate;
     const Trace trace = runModel(rotatingSawtooth(2.0, 0.8), tightOptions(5.0, 0.05), compile);
     EXPECT_EQ(trace.result.events, 9) << eliminate;

@@ -50,6 +50,7 @@ TEST(CompilerSignals, PurelyAlgebraicSystemStartsWithConsistentRates) {
   signal(m.root, at("Wave", "y"), at("Plot", "v"));
   CompileOptions full;
   full.eliminateTrivialEquations = false;
+  full.partitionOutputs = false;
   const CompiledModel model = compileModel(m, full);
   ModelDae system(model);
   std::vector<double> w(1), wdot(1);

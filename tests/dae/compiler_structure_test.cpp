@@ -24,6 +24,7 @@ std::vector<bondgraph::Model> allModels() {
 CompileOptions withoutElimination() {
   CompileOptions o;
   o.eliminateTrivialEquations = false;
+  o.partitionOutputs = false;
   return o;
 }
 

@@ -14,6 +14,7 @@ LoadedModel loadModel(const std::filesystem::path& file) {
 dae::CompiledModel compileLoaded(const LoadedModel& loaded, bool eliminate) {
   dae::CompileOptions options;
   options.eliminateTrivialEquations = eliminate;
+  options.partitionOutputs = eliminate;
   const bondgraph::Library* library = loaded.library.get();
   const std::string file = loaded.model.sourceFile;
   options.resolver = [library, file](const std::string& name, const bondgraph::Component& referrer)

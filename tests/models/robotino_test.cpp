@@ -81,9 +81,7 @@ TEST(RobotinoReference, InfoReportsItsEquations) {
               reduced.sizeReport.c_str());
 }
 
-// the full model (models/robotino/robotino.bgm) needs modulated elements; until the reader and
-// the compiler accept them it is stored as robotino.bgm.pending (see README.dynamics.md). Enable
-// these tests when it is renamed.
+// the full model, models/robotino/robotino.bgm
 std::filesystem::path fullModel() {
   return std::filesystem::path(BONDSIM_SOURCE_DIR) / "models/robotino/robotino.bgm";
 }
@@ -112,17 +110,32 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   EXPECT_LE(dx, 2e-5);
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
+  // the aim, reached with the paper's roller switch once its output-only part left the solve
+  // (measured 1.94e-6 m, 1.54e-6 m, 7.87e-7 rad)
+  EXPECT_LE(dx, 2.5e-6);
+  EXPECT_LE(dy, 2.5e-6);
+  EXPECT_LE(dphi, 1e-6);
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 0 and 162)
+  const auto& stats = trace.result.run.statistics;
+  std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
+              stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
+  EXPECT_LE(stats.errorTestFailures, 10);
+  EXPECT_LE(stats.nonlinearConvergenceFailures, 400);
   for (const char* name : {"omega1", "omega2", "omega3", "theta1", "theta2", "theta3"})
     EXPECT_TRUE(std::isfinite(trace.outputs.back()[column(model, name)])) << name;
 }
 
 TEST(RobotinoModel, InfoReportsItsEquations) {
   const LoadedModel loaded = loadModel(fullModel());
-  // measured with a prototype of the modulated elements: the paper has 28 + 206
-  EXPECT_EQ(compileLoaded(loaded).info().sizeReport, "28 differential + 108 algebraic equations");
+  // the paper has 28 + 206 (models/robotino/README.md explains the difference)
+  const dae::ModelInfo info = compileLoaded(loaded).info();
+  EXPECT_EQ(info.sizeReport, "28 differential + 69 algebraic equations");
   EXPECT_EQ(compileLoaded(loaded, false).info().sizeReport,
-            "28 differential + 547 algebraic equations");
-  EXPECT_EQ(compileLoaded(loaded).info().eventFunctions, 0u);
+            "28 differential + 550 algebraic equations");
+  // the roller switch of eqs. (10)-(11) only feeds the roller spin: evaluated, not an event
+  EXPECT_EQ(info.eventFunctions, 0u);
+  EXPECT_EQ(info.explicitEquations, 21u);
+  EXPECT_EQ(info.uncontrolledStates, 3u);
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"eliminated_variables\": " << info.eliminatedVariables << ",\n"
       << "  \"jacobian_nonzeros\": " << info.jacobianNonZeros << ",\n"
       << "  \"event_functions\": " << info.eventFunctions << ",\n"
+      << "  \"explicit_equations\": " << info.explicitEquations << ",\n"
+      << "  \"uncontrolled_states\": " << info.uncontrolledStates << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
@@ -80,6 +82,8 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << " trivial variables eliminated)\n"
       << "jacobian: " << info.jacobianNonZeros << " non-zeros\n"
       << "events: " << info.eventFunctions << " root functions\n"
+      << "output-only: " << info.explicitEquations << " explicit algebraic equations, "
+      << info.uncontrolledStates << " integrators with error-control off\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";

@@ -104,7 +104,7 @@ std::vector<std::string> propertyNames(ElementKind kind) {
     case ElementKind::Function:
       return {"y"};
     case ElementKind::Integrator:
-      return {"y0"};
+      return {"y0", "error-control"};
     case ElementKind::Summator:
       return {"signs"};
     case ElementKind::Gain:

@@ -14,6 +14,11 @@
 
 namespace bondsim::dae::detail {
 
+namespace {
+// absolute tolerance of an unknown left out of the error test: its weight 1/atol is ~0
+constexpr double kUntestedTolerance = 1e30;
+}  // namespace
+
 IdaSession::IdaSession(DaeSystem& system, const SolverOptions& options)
     : system_(system), options_(options), n_(system.size()) {
   options_.validate();
@@ -56,11 +61,20 @@ IdaSession::IdaSession(DaeSystem& system, const SolverOptions& options)
 void IdaSession::configure() {
   const double t0 = options_.startTime;
   void* ida = ida_.get();
-  if (options_.absoluteTolerancePerUnknown.empty()) {
+  const std::vector<bool> controlled = system_.errorControlMask();
+  if (!controlled.empty() && controlled.size() != n_) {
+    throw SolverError("errorControlMask() has " + std::to_string(controlled.size()) +
+                          " entries, the system has " + std::to_string(n_) + " unknowns",
+                      t0);
+  }
+  const bool allControlled =
+      std::find(controlled.begin(), controlled.end(), false) == controlled.end();
+  if (options_.absoluteTolerancePerUnknown.empty() && allControlled) {
     check(IDASStolerances(ida, options_.relativeTolerance, options_.absoluteTolerance),
           "IDASStolerances", t0);
   } else {
-    const auto& atol = options_.absoluteTolerancePerUnknown;
+    std::vector<double> atol = options_.absoluteTolerancePerUnknown;
+    if (atol.empty()) atol.assign(n_, options_.absoluteTolerance);
     if (atol.size() != n_) {
       throw SolverError("SolverOptions.absoluteTolerancePerUnknown has " +
                             std::to_string(atol.size()) + " entries, the system has " +
@@ -74,6 +88,8 @@ void IdaSession::configure() {
                               " is invalid: must be positive",
                           t0);
       }
+      // an untested unknown gets a weight of about zero in every norm IDA takes
+      if (!controlled.empty() && !controlled[i]) atol[i] = kUntestedTolerance;
     }
     // IDA copies the tolerance vector, a scratch vector is enough
     const VectorHandle tolerances(created(N_VClone(y_.get()), "the tolerance vector", t0));

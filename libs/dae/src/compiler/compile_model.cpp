@@ -13,6 +13,7 @@
 #include "compile_steps.h"
 #include "compiled_data.h"
 #include "flattener.h"
+#include "output_partition.h"
 #include "trivial_elimination.h"
 
 namespace bondsim::dae {
@@ -47,21 +48,62 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     return derivatives.empty() ? r : expr::simplify(expr::substitute(r, derivatives));
   };
 
+  // the residuals IDA would see, and the same with every event resolved to its direct value
+  std::vector<Expr> lowered, direct;
+  std::vector<std::string> names;
+  std::size_t states = 0;
+  for (const Expr& r : reduced.residuals) lowered.push_back(reduce(r));
+  const expr::Substitution directEvents = compiler::directValues(lowering.events(), reduce);
+  const auto unlower = [&](const Expr& e) {
+    return directEvents.empty() ? e : expr::simplify(expr::substitute(e, directEvents));
+  };
+  for (const Expr& r : lowered) direct.push_back(unlower(r));
+  for (std::size_t j : reduced.unknowns) {
+    names.push_back(sys.unknowns[j].name);
+    if (sys.unknowns[j].differential) ++states;
+  }
+  // what only feeds outputs leaves the simultaneous solve
+  const compiler::OutputPartition part =
+      compiler::partitionOutputs(names, states, direct, lowered, options.partitionOutputs);
+  const auto explicitValue = [&](const Expr& e) {
+    return part.explicitValues.empty() ? e
+                                       : expr::simplify(expr::substitute(e, part.explicitValues));
+  };
+
   auto data = std::make_shared<CompiledData>();
   CompiledData& d = *data;
-  d.n = reduced.unknowns.size();
-  for (std::size_t j : reduced.unknowns) {
-    const auto& u = sys.unknowns[j];
+  std::vector<Expr> residuals;
+  std::vector<std::size_t> untestedStates;
+  for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
+    if (part.explicitValues.count(names[p])) continue;
+    const auto& u = sys.unknowns[reduced.unknowns[p]];
     d.unknownNames.push_back(u.name);
     d.unknownComponents.push_back(u.component);
     d.initial.push_back(u.differential ? u.initial : 0.0);
     if (u.differential) ++d.states;
   }
-  for (std::size_t i : reduced.equations) {
-    d.equationNames.push_back(sys.equations[i].component + ": " + sys.equations[i].what);
+  for (std::size_t i = 0; i < reduced.equations.size(); ++i) {
+    if (!part.keptEquation[i]) continue;
+    const auto& eq = sys.equations[reduced.equations[i]];
+    d.equationNames.push_back(eq.component + ": " + eq.what);
+    const bool output = i < states && part.outputState[i];
+    // an output-only state marked error-control="off" needs no events: its rate is direct
+    const bool untested =
+        output && !sys.unknowns[reduced.unknowns[part.stateOfRate[i]]].errorControlled;
+    if (untested) {
+      residuals.push_back(explicitValue(direct[i]));
+      untestedStates.push_back(part.stateOfRate[i]);
+    } else if (output) {
+      residuals.push_back(expr::simplify(expr::substitute(lowered[i], part.explicitLowered)));
+    } else {
+      residuals.push_back(lowered[i]);
+    }
   }
-  compiler::checkStructure(compiler::incidence(reduced.residuals, d.equationNames, d.unknownNames),
-                           model);
+  // states keep their places: they come first and none is made explicit
+  d.errorControlled.assign(d.unknownNames.size(), true);
+  for (std::size_t s : untestedStates) d.errorControlled[s] = false;
+  d.n = d.unknownNames.size();
+  compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model);
 
   // slots: w, w', t, cj, discrete, ipc
   expr::SlotMap slots;
@@ -77,18 +119,21 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   d.externalNames = sys.externals;
   d.slotCount = slots.size();
 
-  std::vector<Expr> residuals;
-  for (const Expr& r : reduced.residuals) residuals.push_back(reduce(r));
   d.residual = expr::compile(residuals, slots);
   compiler::compileJacobian(d, residuals, slots);
 
-  // events: root functions and their arguments
+  // events still used by the residuals: root functions and their arguments
+  const std::vector<bool> used = compiler::eventsUsedBy(lowering.events(), residuals, reduce);
   std::vector<Expr> roots, arguments;
-  for (const Expr& g : lowering.roots()) roots.push_back(reduce(g));
-  for (const auto& ev : lowering.events()) {
+  for (std::size_t k = 0; k < lowering.events().size(); ++k) {
+    if (!used[k]) continue;
+    const auto& ev = lowering.events()[k];
     d.events.push_back({ev.kind, slots.at(ev.value), ev.low.empty() ? 0 : slots.at(ev.low),
-                        ev.high.empty() ? 0 : slots.at(ev.high), ev.firstRoot, ev.roots,
+                        ev.high.empty() ? 0 : slots.at(ev.high), roots.size(), ev.roots,
                         arguments.size()});
+    for (std::size_t r = 0; r < ev.roots; ++r) {
+      roots.push_back(reduce(lowering.roots()[ev.firstRoot + r]));
+    }
     arguments.push_back(reduce(ev.a));
     arguments.push_back(reduce(ev.b));
   }
@@ -116,11 +161,11 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   std::vector<Expr> channelValues, outputValues;
   for (const auto& c : sys.channels) {
     d.channelNames.push_back(c.shortName);
-    channelValues.push_back(reduce(c.value));
+    channelValues.push_back(unlower(explicitValue(reduce(c.value))));
   }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     d.outputNames.push_back(model.outputs[i].name);
-    outputValues.push_back(reduce(outputs[i]));
+    outputValues.push_back(unlower(explicitValue(reduce(outputs[i]))));
   }
   d.channels = expr::compile(channelValues, slots);
   d.outputs = expr::compile(outputValues, slots);
@@ -133,6 +178,8 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.eliminatedVariables = reduced.eliminated.size();
   info.jacobianNonZeros = d.pattern.nonZeros();
   info.eventFunctions = roots.size();
+  info.explicitEquations = part.explicitCount;
+  for (bool controlled : d.errorControlled) info.uncontrolledStates += controlled ? 0 : 1;
   info.sizeReport = std::to_string(d.states) + " differential + " + std::to_string(d.n - d.states) +
                     " algebraic equations";
   info.flatSizeReport = std::to_string(d.states) + " differential + " +

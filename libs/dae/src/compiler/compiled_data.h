@@ -31,6 +31,7 @@ struct CompiledData {
   std::vector<std::string> unknownComponents;  ///< per unknown, the owning component path
   std::vector<std::string> equationNames;      ///< per equation, "Component: what"
   std::vector<double> initial;                 ///< start values / guesses of w
+  std::vector<bool> errorControlled;           ///< per unknown: in IDA's error test
   std::size_t timeSlot = 0;                    ///< slot of t
   std::size_t cjSlot = 0;                      ///< slot of cj
   std::size_t discreteBase = 0;                ///< first discrete slot

@@ -200,6 +200,12 @@ void ElementBuilder::build() {
       // the output signal itself is the state
       const Expr rate = state("y", constant("y0", 0.0));
       equation(rate - var(el_.signals.at("u")[0]), "integrand");
+      if (const std::string* control = text("error-control")) {
+        if (*control != "on" && *control != "off")
+          fail(el_.origin, "property 'error-control' is '" + *control + "': write on or off");
+        sys_.unknowns.at(sys_.unknownIndex.at(el_.signals.at("y")[0])).errorControlled =
+            *control == "on";
+      }
       break;
     }
     case ElementKind::Differentiator: {

@@ -1,7 +1,10 @@
 #include "event_lowering.h"
 
 #include <bondsim/expr/operators.h>
+#include <bondsim/expr/simplify.h>
 #include <bondsim/expr/substitute.h>
+
+#include <unordered_set>
 
 namespace bondsim::dae::compiler {
 
@@ -110,6 +113,59 @@ Expr EventLowering::lower(const Expr& e) {
   }
   memo_.emplace(e.id(), std::make_pair(e, result));
   return result;
+}
+
+std::vector<bool> eventsUsedBy(const std::vector<DiscreteEvent>& events,
+                               const std::vector<Expr>& residuals,
+                               const std::function<Expr(const Expr&)>& reduce) {
+  std::unordered_set<std::string> names;
+  for (const Expr& r : residuals) {
+    for (auto& v : expr::freeVariables(r)) names.insert(std::move(v));
+  }
+  std::vector<bool> used(events.size(), false);
+  // an event's arguments only use earlier events: one backward pass closes the set
+  for (std::size_t k = events.size(); k-- > 0;) {
+    const DiscreteEvent& ev = events[k];
+    if (!names.count(ev.value) && !names.count(ev.low) && !names.count(ev.high)) continue;
+    used[k] = true;
+    for (const Expr& arg : {reduce(ev.a), reduce(ev.b)}) {
+      for (auto& v : expr::freeVariables(arg)) names.insert(std::move(v));
+    }
+  }
+  return used;
+}
+
+expr::Substitution directValues(const std::vector<DiscreteEvent>& events,
+                                const std::function<Expr(const Expr&)>& reduce) {
+  expr::Substitution direct;
+  // events are made inner first, so earlier entries resolve the later ones' arguments
+  for (const DiscreteEvent& ev : events) {
+    const Expr a = expr::simplify(expr::substitute(reduce(ev.a), direct));
+    const Expr b = expr::simplify(expr::substitute(reduce(ev.b), direct));
+    Expr value;
+    switch (ev.kind) {
+      case EventKind::Mod: {
+        const Expr q = a / b;
+        value = expr::apply(Op::Cond, {expr::apply(Op::Ge, {q, Expr::constant(0.0)}),
+                                       expr::apply(Op::Floor, {q}), -expr::apply(Op::Floor, {-q})});
+        break;
+      }
+      case EventKind::Floor:
+        value = expr::apply(Op::Floor, {a});
+        break;
+      case EventKind::Sign:
+        value = expr::apply(Op::Sign, {a});
+        break;
+      case EventKind::Less:
+        value = expr::apply(Op::Lt, {a, b});
+        break;
+      case EventKind::Greater:
+        value = expr::apply(Op::Gt, {a, b});
+        break;
+    }
+    direct.emplace(ev.value, value);
+  }
+  return direct;
 }
 
 }  // namespace bondsim::dae::compiler

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <bondsim/expr/expr.h>
+#include <bondsim/expr/substitute.h>
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -31,6 +33,16 @@ struct DiscreteEvent {
   std::size_t firstRoot;  ///< index of its first root function
   std::size_t roots;      ///< number of root functions (2 for Mod and Floor, else 1)
 };
+
+/// Each event's held value as the direct expression it stands for (mod's k = trunc(a/b),
+/// floor(a), sign(a), a < b, a > b), nested events resolved; `reduce` is applied to a and b.
+expr::Substitution directValues(const std::vector<DiscreteEvent>& events,
+                                const std::function<expr::Expr(const expr::Expr&)>& reduce);
+
+/// Per event, true if `residuals` use its slots, directly or through a used event's arguments.
+std::vector<bool> eventsUsedBy(const std::vector<DiscreteEvent>& events,
+                               const std::vector<expr::Expr>& residuals,
+                               const std::function<expr::Expr(const expr::Expr&)>& reduce);
 
 /// Rewrites expressions, replacing each non-constant discontinuous operation by a held
 /// discrete value; equal operations share one event.

@@ -15,10 +15,11 @@ namespace bondsim::dae::compiler {
 
 /// One scalar unknown of the flat system.
 struct FlatUnknown {
-  std::string name;           ///< hierarchical, e.g. "Chassis.C1.q"
-  std::string component;      ///< owning component path
-  bool differential = false;  ///< a state x (its derivative appears)
-  double initial = 0.0;       ///< start value (guess for algebraic unknowns)
+  std::string name;             ///< hierarchical, e.g. "Chassis.C1.q"
+  std::string component;        ///< owning component path
+  bool differential = false;    ///< a state x (its derivative appears)
+  double initial = 0.0;         ///< start value (guess for algebraic unknowns)
+  bool errorControlled = true;  ///< false: an integrator with error-control="off"
 };
 
 /// One scalar equation residual = 0.

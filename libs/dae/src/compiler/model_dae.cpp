@@ -37,6 +37,10 @@ std::vector<bool> ModelDae::differentialMask() const {
   return mask;
 }
 
+std::vector<bool> ModelDae::errorControlMask() const {
+  return model_.data().errorControlled;
+}
+
 void ModelDae::resetDiscreteState() {
   events_ = 0;
 }

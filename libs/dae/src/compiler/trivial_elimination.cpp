@@ -6,6 +6,7 @@
 #include <bondsim/expr/slot_map.h>
 #include <bondsim/expr/tree_eval.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -64,10 +65,48 @@ class Eliminator {
     }
   }
 
+  // the factors of a product tree (through -, * and the numerator of /)
+  static void factors(const Expr& e, std::vector<Expr>& out) {
+    using expr::Op;
+    if (e.op() == Op::Neg) return factors(e.arg(0), out);
+    if (e.op() == Op::Mul) {
+      factors(e.arg(0), out);
+      factors(e.arg(1), out);
+      return;
+    }
+    if (e.op() == Op::Div) return factors(e.arg(0), out);
+    out.push_back(e);
+  }
+
+  // c * u = 0 with an algebraic unknown u that c does not mention: u = 0, the regular branch
+  // (where c = 0 the equation's row is singular); a TF whose effort side is free gives this
+  bool tryZeroProduct(const Expr& r) {
+    std::vector<Expr> parts;
+    factors(r, parts);
+    if (parts.size() < 2) return false;
+    int pick = -1;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (!parts[i].isVariable()) continue;
+      const auto found = sys_.unknownIndex.find(parts[i].name());
+      if (found == sys_.unknownIndex.end() || sys_.unknowns[found->second].differential) continue;
+      if (pick >= 0) return false;  // two unknown factors: the branch is not determined
+      pick = static_cast<int>(i);
+    }
+    if (pick < 0) return false;
+    const std::string& u = parts[static_cast<std::size_t>(pick)].name();
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (static_cast<int>(i) == pick) continue;
+      const auto vars = expr::freeVariables(parts[i]);
+      if (std::find(vars.begin(), vars.end(), u) != vars.end()) return false;
+    }
+    record(u, Expr::constant(0.0));
+    return true;
+  }
+
   // tries to solve residual r for one algebraic unknown; true if it did
   bool tryEliminate(const Expr& r) {
     Affine form;
-    if (!affine(r, 1.0, form)) return false;
+    if (!affine(r, 1.0, form)) return tryZeroProduct(r);
     std::vector<std::string> vars;
     std::vector<double> coefficient;
     for (const auto& [v, c] : form.coefficient) {

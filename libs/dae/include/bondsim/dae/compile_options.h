@@ -18,6 +18,10 @@ using DefinitionResolver = std::function<const bondgraph::ComponentDefinition&(
 struct CompileOptions {
   /// Remove trivial equations (aliases a = c*b + g(t), explicit a = g(t)) before IDA sees them.
   bool eliminateTrivialEquations = true;
+  /// Take what only feeds outputs out of the simultaneous solve: algebraic unknowns that one
+  /// linear equation gives and nothing else uses become explicit; states only outputs use
+  /// stay in IDA, without error control when their rate jumps.
+  bool partitionOutputs = true;
   /// Parameter overrides (`--set NAME=VALUE`): a top-document name such as "m", or a dotted
   /// path such as "Chassis.m" for a parameter inside component Chassis. Unknown names are errors.
   std::map<std::string, double> parameterOverrides;

@@ -37,6 +37,8 @@ struct ModelInfo {
   std::size_t eliminatedVariables = 0;         ///< unknowns removed by trivial-equation elimination
   std::size_t jacobianNonZeros = 0;            ///< entries of the fixed sparse pattern
   std::size_t eventFunctions = 0;              ///< root functions watched for discontinuities
+  std::size_t explicitEquations = 0;           ///< output-only algebraic equations solved explicitly
+  std::size_t uncontrolledStates = 0;          ///< output-only states with jumping rates, no error test
   std::string sizeReport;                      ///< "n differential + m algebraic equations"
   std::string flatSizeReport;                  ///< the same before elimination
   std::vector<StateInfo> states;               ///< the differential states

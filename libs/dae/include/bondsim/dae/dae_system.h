@@ -34,6 +34,10 @@ class DaeSystem {
   /// Called once at the start of every run, before initialValues(): restore the discrete state.
   virtual void resetDiscreteState() {}
 
+  /// Per unknown: false to leave it out of IDA's error and convergence tests (an output-only
+  /// state with a jumping rate); empty (the default) means all are tested.
+  virtual std::vector<bool> errorControlMask() const { return {}; }
+
   /// Initial guesses for w and w' at the start time (need not be consistent), each of length N.
   virtual void initialValues(std::span<double> w, std::span<double> wdot) const = 0;
 

@@ -25,6 +25,8 @@ class ModelDae : public DaeSystem {
   std::size_t size() const override;
   /// The first stateCount() unknowns are differential.
   std::vector<bool> differentialMask() const override;
+  /// Output-only states whose rate jumps are not error-controlled.
+  std::vector<bool> errorControlMask() const override;
   /// Clears the event counter (the held values are set by initialValues).
   void resetDiscreteState() override;
   /// States at their initial values, algebraic unknowns solved by Newton where the algebraic
