@@ -11,6 +11,9 @@ bondsim_add_library(dae
     src/ida_session.cpp
     src/ida_linear_solver.cpp
     src/ida_run.cpp
+    src/ida_stepwise_run.cpp
+    src/quadrature_rule.cpp
+    src/ida_step_polynomial.cpp
     src/ida_failure.cpp
     src/ida_solver.cpp
     src/jacobian_check.cpp

@@ -10,8 +10,11 @@ bondsim_add_gtest(dae_tests
     ida_solver_error_test.cpp
     ida_solver_roots_test.cpp
     ida_solver_options_test.cpp
+    ida_solver_quadrature_test.cpp
   LIBS bondsim::dae GTest::gmock
   LABELS unit)
+# the quadrature rule is a detail of the solver, tested on its own
+target_include_directories(dae_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)
 
 # unit tests of the equation compiler (models built in memory)
 bondsim_add_gtest(dae_compiler_tests

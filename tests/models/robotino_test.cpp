@@ -129,13 +129,16 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   const LoadedModel loaded = loadModel(fullModel());
   // the paper has 28 + 206 (models/robotino/README.md explains the difference)
   const dae::ModelInfo info = compileLoaded(loaded).info();
-  EXPECT_EQ(info.sizeReport, "28 differential + 69 algebraic equations");
+  EXPECT_EQ(info.sizeReport, "25 differential + 69 algebraic equations");
   EXPECT_EQ(compileLoaded(loaded, false).info().sizeReport,
-            "28 differential + 550 algebraic equations");
-  // the roller switch of eqs. (10)-(11) only feeds the roller spin: evaluated, not an event
+            "43 differential + 571 algebraic equations");
+  // the roller switch of eqs. (10)-(11) only feeds the roller spins: evaluated, not an event;
+  // the 18 roller angles are quadratures, integrated apart from IDA's 25 states
   EXPECT_EQ(info.eventFunctions, 0u);
-  EXPECT_EQ(info.explicitEquations, 21u);
-  EXPECT_EQ(info.uncontrolledStates, 3u);
+  EXPECT_EQ(info.explicitEquations, 39u);
+  EXPECT_EQ(info.quadratures, 18u);
+  EXPECT_EQ(info.uncontrolledStates, 18u);
+  EXPECT_EQ(info.states.size(), 43u);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"event_functions\": " << info.eventFunctions << ",\n"
       << "  \"explicit_equations\": " << info.explicitEquations << ",\n"
       << "  \"uncontrolled_states\": " << info.uncontrolledStates << ",\n"
+      << "  \"quadratures\": " << info.quadratures << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
@@ -83,7 +84,8 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "jacobian: " << info.jacobianNonZeros << " non-zeros\n"
       << "events: " << info.eventFunctions << " root functions\n"
       << "output-only: " << info.explicitEquations << " explicit algebraic equations, "
-      << info.uncontrolledStates << " integrators with error-control off\n"
+      << info.uncontrolledStates << " integrators with error-control off (" << info.quadratures
+      << " of them quadratures)\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";

@@ -173,7 +173,11 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           << " s: " << result.rows << " rows, " << st.steps << " steps, " << st.residualEvaluations
           << " residual evaluations, " << st.jacobianEvaluations << " Jacobian evaluations, "
           << st.errorTestFailures << " error-test failures, " << st.nonlinearConvergenceFailures
-          << " convergence failures, " << result.events << " events, wall time "
+          << " convergence failures, " << result.events << " events, "
+          << (st.quadratureEvaluations > 0
+                  ? std::to_string(st.quadratureEvaluations) + " quadrature evaluations, "
+                  : std::string())
+          << "wall time "
           << formatCsvNumber(st.wallTimeSeconds) << " s\n";
     }
     (void)out;

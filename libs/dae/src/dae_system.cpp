@@ -24,6 +24,13 @@ std::string DaeSystem::equationName(std::size_t i) const {
 void DaeSystem::roots(double, std::span<const double>, std::span<const double>,
                       std::span<double>) const {}
 
+void DaeSystem::initialQuadratures(std::span<double>) const {}
+
+void DaeSystem::quadratureRates(double, std::span<const double>, std::span<const double>,
+                                std::span<double>) const {}
+
+void DaeSystem::setQuadratures(std::span<const double>) {}
+
 RootResponse DaeSystem::onRoot(double, std::span<const int>, std::span<double>, std::span<double>) {
   return RootResponse::kContinue;
 }

@@ -37,6 +37,7 @@ class IdaSession {
   void createLinearSolver();
   void configure();
   void restart(double t, double towardTime, bool consistentValues);
+  RunResult runStepwise(const OutputCallback& output);
   RootResponse handleRoot(double t, double tout, RunResult& result);
   void addStatistics(SolverStatistics& total) const;
   void check(int flag, const char* call, double t);

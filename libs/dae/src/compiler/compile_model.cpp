@@ -8,6 +8,7 @@
 #include <bondsim/expr/tree_eval.h>
 
 #include <map>
+#include <set>
 
 #include "bondsim/dae/compiled_model.h"
 #include "compile_steps.h"
@@ -70,38 +71,74 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
                                        : expr::simplify(expr::substitute(e, part.explicitValues));
   };
 
+  // output-only states with error-control off, each rate free of the others: quadratures
+  std::map<std::size_t, std::pair<std::size_t, Expr>> quadrature;  // state -> (rate eq, rate)
+  for (std::size_t i = 0; i < states; ++i) {
+    if (!part.outputState[i]) continue;
+    const std::size_t p = part.stateOfRate[i];
+    if (sys.unknowns[reduced.unknowns[p]].errorControlled) continue;
+    const Expr r = explicitValue(direct[i]);
+    const std::string xdot = compiler::derivativeName(names[p]);
+    // the rate equation as built, x' - rate (or x' + (-rate) after simplification)
+    const bool sum = r.op() == expr::Op::Add || r.op() == expr::Op::Sub;
+    if (!sum || !r.arg(0).isVariable(xdot) || expr::dependsOn(r.arg(1), xdot)) continue;
+    quadrature.emplace(
+        p, std::make_pair(i, r.op() == expr::Op::Sub ? r.arg(1) : expr::simplify(-r.arg(1))));
+  }
+  for (bool dropped = true; dropped;) {
+    dropped = false;
+    for (auto it = quadrature.begin(); it != quadrature.end();) {
+      bool usesOne = false;
+      for (const auto& [q, unused] : quadrature)
+        usesOne |= expr::dependsOn(it->second.second, names[q]);
+      if (usesOne) {
+        it = quadrature.erase(it);
+        dropped = true;
+      } else {
+        ++it;
+      }
+    }
+  }
+  if (reduced.unknowns.size() - part.explicitCount == quadrature.size()) quadrature.clear();
+
   auto data = std::make_shared<CompiledData>();
   CompiledData& d = *data;
-  std::vector<Expr> residuals;
-  std::vector<std::size_t> untestedStates;
+  std::vector<Expr> residuals, quadratureRates;
+  std::map<std::size_t, std::size_t> position;  // reduced unknown -> index in w
   for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
     if (part.explicitValues.count(names[p])) continue;
     const auto& u = sys.unknowns[reduced.unknowns[p]];
+    if (auto q = quadrature.find(p); q != quadrature.end()) {
+      d.quadratureNames.push_back(u.name);
+      d.quadratureInitial.push_back(u.initial);
+      quadratureRates.push_back(q->second.second);
+      continue;
+    }
+    position.emplace(p, d.unknownNames.size());
     d.unknownNames.push_back(u.name);
     d.unknownComponents.push_back(u.component);
     d.initial.push_back(u.differential ? u.initial : 0.0);
     if (u.differential) ++d.states;
   }
+  d.errorControlled.assign(d.unknownNames.size(), true);
   for (std::size_t i = 0; i < reduced.equations.size(); ++i) {
     if (!part.keptEquation[i]) continue;
+    const bool output = i < states && part.outputState[i];
+    if (output && quadrature.count(part.stateOfRate[i])) continue;
     const auto& eq = sys.equations[reduced.equations[i]];
     d.equationNames.push_back(eq.component + ": " + eq.what);
-    const bool output = i < states && part.outputState[i];
     // an output-only state marked error-control="off" needs no events: its rate is direct
     const bool untested =
         output && !sys.unknowns[reduced.unknowns[part.stateOfRate[i]]].errorControlled;
     if (untested) {
       residuals.push_back(explicitValue(direct[i]));
-      untestedStates.push_back(part.stateOfRate[i]);
+      d.errorControlled[position.at(part.stateOfRate[i])] = false;
     } else if (output) {
       residuals.push_back(expr::simplify(expr::substitute(lowered[i], part.explicitLowered)));
     } else {
       residuals.push_back(lowered[i]);
     }
   }
-  // states keep their places: they come first and none is made explicit
-  d.errorControlled.assign(d.unknownNames.size(), true);
-  for (std::size_t s : untestedStates) d.errorControlled[s] = false;
   d.n = d.unknownNames.size();
   compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model);
 
@@ -117,9 +154,21 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   d.externalBase = slots.size();
   for (const auto& s : sys.externals) slots.add(s);
   d.externalNames = sys.externals;
+  d.quadratureBase = slots.size();
+  for (const auto& q : d.quadratureNames) slots.add(q);
   d.slotCount = slots.size();
 
   d.residual = expr::compile(residuals, slots);
+  d.quadratureRates = expr::compile(quadratureRates, slots);
+  {
+    std::set<std::size_t> read;
+    for (const Expr& rate : quadratureRates) {
+      for (const auto& v : expr::freeVariables(rate)) {
+        if (auto slot = slots.find(v); slot && *slot < 2 * d.n) read.insert(*slot % d.n);
+      }
+    }
+    d.quadratureInputs.assign(read.begin(), read.end());
+  }
   compiler::compileJacobian(d, residuals, slots);
 
   // events still used by the residuals: root functions and their arguments
@@ -172,20 +221,23 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
 
   // info
   ModelInfo& info = d.info;
-  info.differentialEquations = d.states;
+  info.differentialEquations = d.states;  // IDA's; the quadratures are counted apart
   info.algebraicEquations = d.n - d.states;
   info.equationsBeforeElimination = sys.equations.size();
   info.eliminatedVariables = reduced.eliminated.size();
   info.jacobianNonZeros = d.pattern.nonZeros();
   info.eventFunctions = roots.size();
   info.explicitEquations = part.explicitCount;
+  info.quadratures = d.quadratureNames.size();
+  info.uncontrolledStates = info.quadratures;
   for (bool controlled : d.errorControlled) info.uncontrolledStates += controlled ? 0 : 1;
   info.sizeReport = std::to_string(d.states) + " differential + " + std::to_string(d.n - d.states) +
                     " algebraic equations";
-  info.flatSizeReport = std::to_string(d.states) + " differential + " +
-                        std::to_string(sys.equations.size() - d.states) + " algebraic equations";
-  for (std::size_t s = 0; s < d.states; ++s) {
-    const auto& u = sys.unknowns[reduced.unknowns[s]];
+  info.flatSizeReport = std::to_string(states) + " differential + " +
+                        std::to_string(sys.equations.size() - states) + " algebraic equations";
+  // every state of the model, quadratures included, in model order
+  for (std::size_t p = 0; p < states; ++p) {
+    const auto& u = sys.unknowns[reduced.unknowns[p]];
     info.states.push_back({u.name, u.component, u.initial});
   }
   info.channels = d.channelNames;

@@ -23,7 +23,8 @@ struct CompiledEvent {
   std::size_t argument;   ///< index of a in the argument tape (b follows)
 };
 
-/// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc].
+/// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc,
+/// quadratures].
 struct CompiledData {
   std::size_t n = 0;                           ///< unknowns N
   std::size_t states = 0;                      ///< differential unknowns (first in w)
@@ -38,6 +39,11 @@ struct CompiledData {
   std::size_t discreteCount = 0;               ///< number of discrete slots
   std::size_t externalBase = 0;                ///< first ipc slot
   std::vector<std::string> externalNames;      ///< ipc output signals
+  std::size_t quadratureBase = 0;              ///< first quadrature slot
+  std::vector<std::string> quadratureNames;    ///< integrators with error-control off, apart
+  std::vector<double> quadratureInitial;       ///< their start values
+  expr::Program quadratureRates;               ///< their rates
+  std::vector<std::size_t> quadratureInputs;   ///< unknowns whose w or w' the rates read
   std::size_t slotCount = 0;                   ///< total slots
   expr::Program residual;                      ///< N outputs
   expr::Program jacobian;                      ///< pattern-order values of dF/dw + cj dF/dw'

@@ -41,6 +41,29 @@ std::vector<bool> ModelDae::errorControlMask() const {
   return model_.data().errorControlled;
 }
 
+std::size_t ModelDae::quadratureCount() const {
+  return model_.data().quadratureNames.size();
+}
+
+void ModelDae::initialQuadratures(std::span<double> q) const {
+  const auto& start = model_.data().quadratureInitial;
+  std::copy(start.begin(), start.end(), q.begin());
+}
+
+void ModelDae::quadratureRates(double t, std::span<const double> w, std::span<const double> wdot,
+                               std::span<double> rates) const {
+  load(t, w, wdot);
+  run(model_.data().quadratureRates, Tape::kQuadratures, rates);
+}
+
+std::vector<std::size_t> ModelDae::quadratureInputs() const {
+  return model_.data().quadratureInputs;
+}
+
+void ModelDae::setQuadratures(std::span<const double> q) {
+  std::copy(q.begin(), q.end(), slots_.begin() + static_cast<long>(model_.data().quadratureBase));
+}
+
 void ModelDae::resetDiscreteState() {
   events_ = 0;
 }
@@ -96,6 +119,8 @@ void ModelDae::initialValues(std::span<double> w, std::span<double> wdot) const 
   const auto& d = model_.data();
   std::copy(d.initial.begin(), d.initial.end(), w.begin());
   std::fill(wdot.begin(), wdot.end(), 0.0);
+  std::copy(d.quadratureInitial.begin(), d.quadratureInitial.end(),
+            slots_.begin() + static_cast<long>(d.quadratureBase));
   slots_[d.timeSlot] = startTime_;
   // states pinned by an algebraic equation start on it; then the discrete states
   for (int pass = 0; pass < 2; ++pass) {

@@ -37,14 +37,15 @@ struct ModelInfo {
   std::size_t eliminatedVariables = 0;         ///< unknowns removed by trivial-equation elimination
   std::size_t jacobianNonZeros = 0;            ///< entries of the fixed sparse pattern
   std::size_t eventFunctions = 0;              ///< root functions watched for discontinuities
-  std::size_t explicitEquations = 0;           ///< output-only algebraic equations solved explicitly
-  std::size_t uncontrolledStates = 0;          ///< output-only states with jumping rates, no error test
-  std::string sizeReport;                      ///< "n differential + m algebraic equations"
-  std::string flatSizeReport;                  ///< the same before elimination
-  std::vector<StateInfo> states;               ///< the differential states
-  std::vector<std::string> channels;           ///< display / ipc channel names, CSV order
-  std::vector<std::string> outputs;            ///< named outputs, CSV order
-  std::vector<ParameterValue> parameters;      ///< every parameter with its final value
+  std::size_t explicitEquations = 0;       ///< output-only algebraic equations solved explicitly
+  std::size_t quadratures = 0;             ///< of those, integrated apart from IDA's unknowns
+  std::size_t uncontrolledStates = 0;      ///< output-only states with jumping rates, no error test
+  std::string sizeReport;                  ///< "n differential + m algebraic equations"
+  std::string flatSizeReport;              ///< the same before elimination
+  std::vector<StateInfo> states;           ///< the differential states
+  std::vector<std::string> channels;       ///< display / ipc channel names, CSV order
+  std::vector<std::string> outputs;        ///< named outputs, CSV order
+  std::vector<ParameterValue> parameters;  ///< every parameter with its final value
 };
 
 /// The flat, read-only, index-addressed DAE compiled from a bond-graph model: unknowns

@@ -38,6 +38,22 @@ class DaeSystem {
   /// state with a jumping rate); empty (the default) means all are tested.
   virtual std::vector<bool> errorControlMask() const { return {}; }
 
+  /// Number of quadratures q, integrals q' = g(t, w, w') that nothing in F uses (0: none).
+  virtual std::size_t quadratureCount() const { return 0; }
+
+  /// Start values of the quadratures (length quadratureCount()).
+  virtual void initialQuadratures(std::span<double> q) const;
+
+  /// Their rates g(t, w, w') (length quadratureCount()); may jump, they are integrated apart.
+  virtual void quadratureRates(double t, std::span<const double> w, std::span<const double> wdot,
+                               std::span<double> rates) const;
+
+  /// The unknowns whose w or w' the quadrature rates read (empty: all of them).
+  virtual std::vector<std::size_t> quadratureInputs() const { return {}; }
+
+  /// The quadratures' values at the time of the next output or root call.
+  virtual void setQuadratures(std::span<const double> q);
+
   /// Initial guesses for w and w' at the start time (need not be consistent), each of length N.
   virtual void initialValues(std::span<double> w, std::span<double> wdot) const = 0;
 

@@ -27,6 +27,17 @@ class ModelDae : public DaeSystem {
   std::vector<bool> differentialMask() const override;
   /// Output-only states whose rate jumps are not error-controlled.
   std::vector<bool> errorControlMask() const override;
+  /// Integrators with error-control off that nothing else uses.
+  std::size_t quadratureCount() const override;
+  /// Their start values.
+  void initialQuadratures(std::span<double> q) const override;
+  /// Their rates at (t, w, w').
+  void quadratureRates(double t, std::span<const double> w, std::span<const double> wdot,
+                       std::span<double> rates) const override;
+  /// The unknowns their rates read.
+  std::vector<std::size_t> quadratureInputs() const override;
+  /// Their values, seen by channels() and outputs().
+  void setQuadratures(std::span<const double> q) override;
   /// Clears the event counter (the held values are set by initialValues).
   void resetDiscreteState() override;
   /// States at their initial values, algebraic unknowns solved by Newton where the algebraic
@@ -73,7 +84,17 @@ class ModelDae : public DaeSystem {
   long eventCount() const { return events_; }
 
  private:
-  enum class Tape { kResidual, kJacobian, kRoots, kArguments, kStart, kChannels, kOutputs, kCount };
+  enum class Tape {
+    kResidual,
+    kJacobian,
+    kRoots,
+    kArguments,
+    kStart,
+    kChannels,
+    kOutputs,
+    kQuadratures,
+    kCount
+  };
   void run(const expr::Program& program, Tape tape, std::span<double> out) const;
   void load(double t, std::span<const double> w, std::span<const double> wdot) const;
   void initialiseDiscrete(std::span<const double> w) const;

@@ -17,6 +17,7 @@ struct SolverStatistics {
   long rootFunctionEvaluations = 0;       ///< g evaluations
   long rootEvents = 0;                    ///< roots handed to DaeSystem::onRoot
   long reinitialisations = 0;             ///< IDAReInit calls after discrete changes
+  long quadratureEvaluations = 0;         ///< quadrature rate evaluations (adaptive Simpson)
   double wallTimeSeconds = 0.0;           ///< wall time of the whole run [s]
 };
 

@@ -1,0 +1,108 @@
+// quadratures integrated apart from IDA's unknowns, over each step from its polynomial
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bondsim/dae/ida_solver.h"
+#include "quadrature_rule.h"
+#include "test_systems.h"
+
+namespace bondsim::dae::test {
+namespace {
+
+// x' + x = 0, x(0) = 1, with quadratures q0' = x and q1' = (t >= 0.5 ? 1 : 0); optionally a
+// root at x = 0.5 that restarts the solver without changing anything
+class DecayWithQuadratures : public ConstantJacobianSystem {
+ public:
+  explicit DecayWithQuadratures(bool restartAtHalf)
+      : ConstantJacobianSystem(1, {{0, 0, 1.0, 1.0}}), restart_(restartAtHalf) {}
+  std::vector<bool> differentialMask() const override { return {true}; }
+  void initialValues(std::span<double> w, std::span<double> wdot) const override {
+    w[0] = 1.0;
+    wdot[0] = -1.0;
+  }
+  void residual(double, std::span<const double> w, std::span<const double> wdot,
+                std::span<double> r) const override {
+    r[0] = wdot[0] + w[0];
+  }
+  std::size_t quadratureCount() const override { return 2; }
+  void initialQuadratures(std::span<double> q) const override {
+    std::fill(q.begin(), q.end(), 0.0);
+  }
+  void quadratureRates(double t, std::span<const double> w, std::span<const double>,
+                       std::span<double> rates) const override {
+    rates[0] = w[0];
+    rates[1] = t >= 0.5 ? 1.0 : 0.0;
+  }
+  void setQuadratures(std::span<const double> q) override { q_.assign(q.begin(), q.end()); }
+  std::size_t rootCount() const override { return restart_ ? 1 : 0; }
+  void roots(double, std::span<const double> w, std::span<const double>,
+             std::span<double> g) const override {
+    g[0] = w[0] - 0.5;
+  }
+  RootResponse onRoot(double, std::span<const int>, std::span<double>, std::span<double>) override {
+    return RootResponse::kReinitialise;
+  }
+  const std::vector<double>& quadratures() const { return q_; }
+
+ private:
+  bool restart_;
+  std::vector<double> q_;
+};
+
+void expectClosedForms(bool restart) {
+  DecayWithQuadratures system(restart);
+  SolverOptions options;
+  options.endTime = 2.0;
+  options.outputInterval = 0.1;
+  options.relativeTolerance = 1e-8;
+  options.absoluteTolerance = 1e-10;
+  IdaSolver solver(system, options);
+  int rows = 0;
+  const RunResult result = solver.run([&](double t, std::span<const double> w, auto) {
+    ++rows;
+    EXPECT_NEAR(w[0], std::exp(-t), 1e-7) << "t = " << t;
+    EXPECT_NEAR(system.quadratures()[0], 1.0 - std::exp(-t), 1e-7) << "t = " << t;
+    EXPECT_NEAR(system.quadratures()[1], std::max(0.0, t - 0.5), 1e-7) << "t = " << t;
+    return true;
+  });
+  EXPECT_EQ(rows, 21);
+  EXPECT_EQ(result.statistics.rootEvents, restart ? 1 : 0);
+  EXPECT_GT(result.statistics.quadratureEvaluations, 0);
+}
+
+TEST(IdaSolverQuadratures, FollowTheirClosedFormsAcrossAJumpInTheRate) {
+  expectClosedForms(false);
+}
+
+TEST(IdaSolverQuadratures, CarryOnThroughARootRestart) {
+  expectClosedForms(true);
+}
+
+TEST(QuadratureRule, IntegratesASmoothRateToTheTolerance) {
+  detail::QuadratureRule rule(1, 1e-10, 1e-12);
+  std::vector<double> q{0.0};
+  rule.integrate([](double t, std::span<double> out) { out[0] = std::sin(t); }, 0.0,
+                 std::numbers::pi, q);
+  EXPECT_NEAR(q[0], 2.0, 1e-9);
+}
+
+TEST(QuadratureRule, ResolvesAJumpInsideThePanel) {
+  detail::QuadratureRule rule(2, 1e-8, 1e-10);
+  std::vector<double> q{1.0, 0.0};
+  const long evaluations = rule.integrate(
+      [](double t, std::span<double> out) {
+        out[0] = t < 0.3 ? 0.0 : 2.0;
+        out[1] = 1.0;
+      },
+      0.0, 1.0, q);
+  // the running sums grow: 1 + 2 * 0.7; the jump costs a bisection to 2^-20 of the panel
+  EXPECT_NEAR(q[0], 1.0 + 1.4, 2.0 * std::ldexp(1.0, -20));
+  EXPECT_NEAR(q[1], 1.0, 1e-12);
+  EXPECT_LE(evaluations, 3 + 2 * 2 * 21);
+}
+
+}  // namespace
+}  // namespace bondsim::dae::test
