@@ -111,11 +111,11 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
   // the aim, reached with the paper's roller switch once its output-only part left the solve
-  // (measured 1.94e-6 m, 1.54e-6 m, 7.87e-7 rad)
+  // (measured 2.10e-6 m, 1.46e-6 m, 7.90e-7 rad)
   EXPECT_LE(dx, 2.5e-6);
   EXPECT_LE(dy, 2.5e-6);
   EXPECT_LE(dphi, 1e-6);
-  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 0 and 162)
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 0 and 148)
   const auto& stats = trace.result.run.statistics;
   std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
               stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
