@@ -58,5 +58,16 @@ TEST(CliExecutable, ExitCodesAreReal) {
   EXPECT_NE(bad.output.find("unknown option '--nope'"), std::string::npos);
 }
 
+TEST(CliOptions, StructuralErrorNamesTheFileLineAndComponent) {
+  const std::string file = BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_two_efforts.bgm";
+  const CliRun r = run({"info", file});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(file + ":5: <component name=\"Battery\">: structurally singular model; "
+                              "over-determined: the equations Battery: effort source, Mains: "
+                              "effort source"),
+            std::string::npos)
+      << r.err;
+}
+
 }  // namespace
 }  // namespace bondsim::cli

@@ -33,12 +33,14 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   {
     std::vector<Expr> residuals;
     std::vector<std::string> eqNames, unknownNames;
+    std::vector<compiler::Origin> origins;
     for (const auto& eq : sys.equations) {
       residuals.push_back(eq.residual);
       eqNames.push_back(eq.component + ": " + eq.what);
+      origins.push_back(eq.origin);
     }
     for (const auto& u : sys.unknowns) unknownNames.push_back(u.name);
-    compiler::checkStructure(compiler::incidence(residuals, eqNames, unknownNames), model);
+    compiler::checkStructure(compiler::incidence(residuals, eqNames, unknownNames), model, origins);
   }
   const compiler::ReducedSystem reduced =
       compiler::eliminateTrivialEquations(sys, options.eliminateTrivialEquations);
@@ -104,6 +106,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   auto data = std::make_shared<CompiledData>();
   CompiledData& d = *data;
   std::vector<Expr> residuals, quadratureRates;
+  std::vector<compiler::Origin> keptOrigins;
   std::map<std::size_t, std::size_t> position;  // reduced unknown -> index in w
   for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
     if (part.explicitValues.count(names[p])) continue;
@@ -127,6 +130,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     if (output && quadrature.count(part.stateOfRate[i])) continue;
     const auto& eq = sys.equations[reduced.equations[i]];
     d.equationNames.push_back(eq.component + ": " + eq.what);
+    keptOrigins.push_back(eq.origin);
     // an output-only state marked error-control="off" needs no events: its rate is direct
     const bool untested =
         output && !sys.unknowns[reduced.unknowns[part.stateOfRate[i]]].errorControlled;
@@ -140,7 +144,8 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   d.n = d.unknownNames.size();
-  compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model);
+  compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model,
+                           keptOrigins);
 
   // slots: w, w', t, cj, discrete, ipc
   expr::SlotMap slots;

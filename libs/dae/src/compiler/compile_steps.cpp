@@ -63,9 +63,13 @@ Incidence incidence(const std::vector<Expr>& residuals, std::vector<std::string>
   return inc;
 }
 
-void checkStructure(const Incidence& inc, const bondgraph::Model& model) {
-  const std::string problem = structuralProblem(inc);
-  if (!problem.empty()) fail({model.sourceFile, 0, ""}, problem);
+void checkStructure(const Incidence& inc, const bondgraph::Model& model,
+                    const std::vector<Origin>& origins) {
+  std::size_t culprit = 0;
+  const std::string problem = structuralProblem(inc, &culprit);
+  if (problem.empty()) return;
+  if (culprit < origins.size() && origins[culprit].line > 0) fail(origins[culprit], problem);
+  fail({model.sourceFile, 0, ""}, problem);
 }
 
 // the Jacobian dF/dw + cj dF/dw' in CSC order

@@ -21,8 +21,10 @@ std::vector<expr::Expr> resolveOutputs(const bondgraph::Model& model, const Flat
 Incidence incidence(const std::vector<expr::Expr>& residuals, std::vector<std::string> eqNames,
                     const std::vector<std::string>& unknowns);
 
-/// Throws bondgraph::ModelError naming the over- and under-determined parts, if any.
-void checkStructure(const Incidence& inc, const bondgraph::Model& model);
+/// Throws bondgraph::ModelError naming the over- and under-determined parts, if any; it points
+/// at the element of the first such equation when `origins` (per equation) knows its line.
+void checkStructure(const Incidence& inc, const bondgraph::Model& model,
+                    const std::vector<Origin>& origins = {});
 
 /// Compiles dF/dw + cj dF/dw' into d.pattern (CSC) and d.jacobian.
 void compileJacobian(CompiledData& d, const std::vector<expr::Expr>& residuals,

@@ -63,7 +63,7 @@ class ElementBuilder {
     return expr::evaluateTree(e, expr::SlotMap(), {});
   }
   void equation(const Expr& residual, const std::string& what) {
-    sys_.addEquation(residual, el_.path, what);
+    sys_.addEquation(residual, el_.path, what, false, el_.origin);
   }
   // state x with rate z: x' - z = 0; returns z
   Expr state(const std::string& local, double initial) {
@@ -72,7 +72,8 @@ class ElementBuilder {
     sys_.makeState(name, initial);
     sys_.names.insert_or_assign(name, var(name));
     const Expr rate = sys_.addUnknown("d(" + name + ")/dt", el_.path);
-    sys_.addEquation(var(derivativeName(name)) - rate, el_.path, "rate of " + local, true);
+    sys_.addEquation(var(derivativeName(name)) - rate, el_.path, "rate of " + local, true,
+                     el_.origin);
     return rate;
   }
   std::vector<std::string> signalsOf(PortKind kind) const {

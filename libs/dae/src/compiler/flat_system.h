@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bondsim/dae/compiled_model.h"
+#include "compile_failure.h"
 
 namespace bondsim::dae::compiler {
 
@@ -28,6 +29,7 @@ struct FlatEquation {
   std::string component;      ///< owning component path
   std::string what;           ///< e.g. "sum of flows"
   bool differential = false;  ///< x' - z = 0
+  Origin origin;              ///< the element that made it, for messages
 };
 
 /// A display or ipc input channel.
@@ -73,8 +75,9 @@ struct FlatSystem {
   }
   /// Adds residual = 0.
   void addEquation(expr::Expr residual, const std::string& component, std::string what,
-                   bool differential = false) {
-    equations.push_back({std::move(residual), component, std::move(what), differential});
+                   bool differential = false, Origin origin = {}) {
+    equations.push_back(
+        {std::move(residual), component, std::move(what), differential, std::move(origin)});
   }
 };
 

@@ -74,7 +74,7 @@ std::vector<long> matchEquations(const Incidence& inc) {
   return eqToVar;
 }
 
-std::string structuralProblem(const Incidence& inc) {
+std::string structuralProblem(const Incidence& inc, std::size_t* culprit) {
   const std::vector<long> eqToVar = matchEquations(inc);
   const std::size_t ne = inc.rows.size();
   const std::size_t nv = inc.unknownNames.size();
@@ -111,6 +111,9 @@ std::string structuralProblem(const Incidence& inc) {
       const long m = eqToVar[e];
       if (m >= 0 && underVar.insert(m).second) queue.push_back(m);
     }
+  }
+  if (culprit != nullptr) {
+    *culprit = !overEq.empty() ? *overEq.begin() : !underEq.empty() ? *underEq.begin() : ne;
   }
   if (overEq.empty() && underVar.empty()) return {};
   const auto names = [](const std::set<std::size_t>& ids, const std::vector<std::string>& all) {

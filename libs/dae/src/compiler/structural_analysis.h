@@ -20,6 +20,8 @@ std::vector<long> matchEquations(const Incidence& incidence);
 
 /// nullopt-like empty string when the system is structurally regular, else a message naming
 /// the over-determined equations and unknowns and the under-determined ones.
-std::string structuralProblem(const Incidence& incidence);
+/// `culprit`, when given, receives the first over-determined equation (else the first
+/// under-determined one, else the number of equations).
+std::string structuralProblem(const Incidence& incidence, std::size_t* culprit = nullptr);
 
 }  // namespace bondsim::dae::compiler
