@@ -13,5 +13,5 @@ bondsim_add_gtest(bondgraph_io_test
     locale_test.cpp
     atomic_save_test.cpp
     library_test.cpp
-  LIBS bondsim::bondgraph
+  LIBS bondsim::bondgraph bondsim_test_support
   LABELS unit)

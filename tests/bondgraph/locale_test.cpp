@@ -5,7 +5,7 @@
 
 #include "bondsim/bondgraph/model_compare.h"
 #include "bondsim/bondgraph/model_io.h"
-#include "locale_support.h"
+#include "comma_locale.h"
 #include "sample_model.h"
 
 namespace bondsim::bondgraph {
@@ -17,7 +17,7 @@ const char* const kDecimals =
 
 TEST(BondgraphLocale, DecimalCommaLocaleChangesNothing) {
   const std::string classic = writeModelString(testing::sampleModel());
-  testing::CommaLocale comma;
+  test_support::CommaLocale comma;
   if (!comma.active()) GTEST_SKIP() << "no de_DE or fr_FR locale, and localedef could not make one";
   ASSERT_STREQ(std::localeconv()->decimal_point, ",");
   // the same text is written, and it reads back to the same model

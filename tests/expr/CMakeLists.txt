@@ -14,5 +14,5 @@ bondsim_add_gtest(expr_tests
     depth_limit_test.cpp
     locale_test.cpp
     allocation_counter.cpp
-  LIBS bondsim::expr
+  LIBS bondsim::expr bondsim_test_support
   LABELS unit)

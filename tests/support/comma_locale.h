@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace bondsim::bondgraph::testing {
+namespace bondsim::test_support {
 
 /// Builds de_DE.UTF-8 under the build tree with localedef and points LOCPATH at it;
 /// false when that is not possible on this machine.
@@ -52,4 +52,4 @@ class CommaLocale {
   bool active_ = false;
 };
 
-}  // namespace bondsim::bondgraph::testing
+}  // namespace bondsim::test_support
