@@ -137,14 +137,7 @@ TEST(CompilerPartition, PartitionOnAndOffGiveTheSameResults) {
     const Trace off = runModel(model, tightOptions(1.0, 0.1), withoutPartition());
     EXPECT_LE(compileModel(model).size(), compileModel(model, withoutPartition()).size())
         << model.name;
-    ASSERT_EQ(on.outputs.size(), off.outputs.size()) << model.name;
-    for (std::size_t i = 0; i < on.outputs.size(); ++i) {
-      for (std::size_t j = 0; j < on.outputs[i].size(); ++j) {
-        const double scale = std::max(1.0, std::abs(off.outputs[i][j]));
-        EXPECT_NEAR(on.outputs[i][j], off.outputs[i][j], 1e-6 * scale)
-            << model.name << " output " << j << " at t = " << on.time[i];
-      }
-    }
+    expectSameOutputs(on, off, model.name);
   }
 }
 

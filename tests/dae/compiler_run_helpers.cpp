@@ -2,8 +2,23 @@
 
 #include <bondsim/dae/jacobian_check.h>
 #include <bondsim/dae/model_dae.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace bondsim::dae::test {
+
+void expectSameOutputs(const Trace& a, const Trace& b, const std::string& name) {
+  ASSERT_EQ(a.outputs.size(), b.outputs.size()) << name;
+  for (std::size_t i = 0; i < a.outputs.size(); ++i) {
+    for (std::size_t j = 0; j < a.outputs[i].size(); ++j) {
+      const double scale = std::max(1.0, std::abs(b.outputs[i][j]));
+      EXPECT_NEAR(a.outputs[i][j], b.outputs[i][j], 1e-6 * scale)
+          << name << " output " << j << " at t = " << a.time[i];
+    }
+  }
+}
 
 SolverOptions tightOptions(double end, double h) {
   SolverOptions o;

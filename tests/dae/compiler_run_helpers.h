@@ -6,6 +6,7 @@
 #include <bondsim/dae/compiled_model.h>
 #include <bondsim/dae/simulation.h>
 
+#include <string>
 #include <vector>
 
 namespace bondsim::dae::test {
@@ -23,6 +24,8 @@ SolverOptions tightOptions(double end, double h);
 /// Compiles and runs `model`.
 Trace runModel(const bondgraph::Model& model, const SolverOptions& options,
                const CompileOptions& compile = {});
+/// Expects the two traces to have the same rows and outputs within 1e-6 (relative above 1).
+void expectSameOutputs(const Trace& a, const Trace& b, const std::string& name);
 /// The largest finite-difference mismatch message of the compiled model's Jacobian at its
 /// initial point shifted by `shift` (empty when it matches).
 std::string jacobianMismatches(const CompiledModel& model, double shift);

@@ -64,14 +64,7 @@ TEST(CompilerStructure, EliminationOnAndOffGiveTheSameResults) {
     const Trace off = runModel(model, options, withoutElimination());
     EXPECT_LT(compileModel(model).size(), compileModel(model, withoutElimination()).size())
         << model.name;
-    ASSERT_EQ(on.outputs.size(), off.outputs.size()) << model.name;
-    for (std::size_t i = 0; i < on.outputs.size(); ++i) {
-      for (std::size_t j = 0; j < on.outputs[i].size(); ++j) {
-        const double scale = std::max(1.0, std::abs(off.outputs[i][j]));
-        EXPECT_NEAR(on.outputs[i][j], off.outputs[i][j], 1e-6 * scale)
-            << model.name << " output " << j << " at t = " << on.time[i];
-      }
-    }
+    expectSameOutputs(on, off, model.name);
   }
 }
 

@@ -53,6 +53,11 @@ RunResult IdaSession::run(const OutputCallback& output) {
     running = emit(tret);
     ++k;
   }
+  return finish(result, running, started);
+}
+
+RunResult IdaSession::finish(RunResult& result, bool running,
+                             std::chrono::steady_clock::time_point started) const {
   result.stoppedEarly = !running;
   result.warnings = callbacks_.idaWarnings;
   addStatistics(result.statistics);

@@ -2,6 +2,7 @@
 
 // one configured IDA instance for one DaeSystem: set-up, the output loop and root handling
 
+#include <chrono>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ class IdaSession {
   void configure();
   void restart(double t, double towardTime, bool consistentValues);
   RunResult runStepwise(const OutputCallback& output);
+  RunResult finish(RunResult& result, bool running,
+                   std::chrono::steady_clock::time_point started) const;
   RootResponse handleRoot(double t, double tout, RunResult& result);
   void addStatistics(SolverStatistics& total) const;
   void check(int flag, const char* call, double t);

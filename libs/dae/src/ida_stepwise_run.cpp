@@ -93,12 +93,7 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
       if (response == RootResponse::kReinitialise) restartedAt = tret;
     }
   }
-  result.stoppedEarly = !running;
-  result.warnings = callbacks_.idaWarnings;
-  addStatistics(result.statistics);
-  result.statistics.wallTimeSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return result;
+  return finish(result, running, started);
 }
 
 }  // namespace bondsim::dae::detail
