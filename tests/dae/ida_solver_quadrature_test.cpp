@@ -91,17 +91,20 @@ TEST(QuadratureRule, IntegratesASmoothRateToTheTolerance) {
 
 TEST(QuadratureRule, ResolvesAJumpInsideThePanel) {
   detail::QuadratureRule rule(2, 1e-8, 1e-10);
+  const detail::QuadratureRule::Rates step = [](double t, std::span<double> out) {
+    out[0] = t < 0.3 ? 0.0 : 2.0;
+    out[1] = 1.0;
+  };
   std::vector<double> q{1.0, 0.0};
-  const long evaluations = rule.integrate(
-      [](double t, std::span<double> out) {
-        out[0] = t < 0.3 ? 0.0 : 2.0;
-        out[1] = 1.0;
-      },
-      0.0, 1.0, q);
+  const long evaluations = rule.integrate(step, 0.0, 1.0, q);
   // the running sums grow: 1 + 2 * 0.7; the jump costs a bisection to 2^-20 of the panel
   EXPECT_NEAR(q[0], 1.0 + 1.4, 2.0 * std::ldexp(1.0, -20));
   EXPECT_NEAR(q[1], 1.0, 1e-12);
   EXPECT_LE(evaluations, 3 + 2 * 2 * 21);
+  // the next interval starts where this one ended: its start rates are reused
+  EXPECT_EQ(rule.integrate(step, 1.0, 2.0, q), 4);
+  EXPECT_NEAR(q[0], 2.4 + 2.0, 2.0 * std::ldexp(1.0, -20));
+  EXPECT_NEAR(q[1], 2.0, 1e-12);
 }
 
 }  // namespace

@@ -24,10 +24,17 @@ long QuadratureRule::integrate(const Rates& rates, double a, double b, std::span
   if (!(b > a)) return 0;
   Panel p{a, b, std::vector<double>(size_), std::vector<double>(size_), std::vector<double>(size_),
           {}};
-  rates(a, p.fa);
+  if (!lastRates_.empty() && lastTime_ == a) {
+    p.fa = lastRates_;
+  } else {
+    rates(a, p.fa);
+    ++evaluations_;
+  }
   rates(0.5 * (a + b), p.fm);
   rates(b, p.fb);
-  evaluations_ = 3;
+  evaluations_ += 2;
+  lastTime_ = b;
+  lastRates_ = p.fb;
   simpson(p, p.whole);
   refine(rates, std::move(p), 1.0, 0, q);
   return evaluations_;

@@ -20,6 +20,7 @@ class QuadratureRule {
   QuadratureRule(std::size_t size, double rtol, double atol);
 
   /// Adds the integral of rates over [a, b] to q (length size); returns rate evaluations made.
+  /// The rates at b are kept: an interval that starts where the last one ended reuses them.
   long integrate(const Rates& rates, double a, double b, std::span<double> q);
 
  private:
@@ -33,6 +34,8 @@ class QuadratureRule {
   std::size_t size_;
   double rtol_, atol_;
   long evaluations_ = 0;
+  double lastTime_ = 0.0;          // b of the last interval [s]
+  std::vector<double> lastRates_;  // the rates there (empty before the first interval)
 };
 
 }  // namespace bondsim::dae::detail
