@@ -16,6 +16,7 @@ add_library(bondsim_modeller_app STATIC
   src/model_document.cpp
   src/model_edits.cpp
   src/modeller_window.cpp
+  src/output_pairs.cpp
   src/palette_widget.cpp
   src/parameter_dialog.cpp
   src/port_edits.cpp
@@ -25,7 +26,7 @@ add_library(bondsim_modeller_app STATIC
   src/simulation_worker.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::dae
-  bondsim::expr bondsim::ui)
+  bondsim::expr bondsim::coupling bondsim::ui)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)
 bondsim_target_defaults(bondsim_modeller_app)

@@ -5,11 +5,17 @@
 #include <QScreen>
 #include <QTimer>
 #include <iostream>
+#include <memory>
+#include <vector>
 
+#include "bondsim/ui/plot_widget.h"
 #include "src/build_panel.h"
 #include "src/document_tab.h"
 #include "src/model_document.h"
 #include "src/modeller_window.h"
+#include "src/output_pairs.h"
+#include "src/plot_panel.h"
+#include "src/run_dialog.h"
 #include "src/run_panel.h"
 
 namespace {
@@ -47,12 +53,37 @@ int main(int argc, char** argv) {
   const QCommandLineOption run("run", "run the model with its stored settings");
   const QCommandLineOption screenshot("screenshot", "save a picture of the window and quit",
                                       "file");
-  parser.addOptions({library, open, build, run, screenshot});
+  const QCommandLineOption plotXY(
+      "plot-xy", "with --run: an x-y plot of named outputs, e.g. Xc:Yc,Xref:Yref", "pairs");
+  const QCommandLineOption showPlot("plot", "show plot tab NAME after the run", "name");
+  const QCommandLineOption size("size", "window size, e.g. 1600x1000", "WxH");
+  const QCommandLineOption dialog("dialog", "open the Run dialog (--screenshot then shows it)",
+                                  "run");
+  parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog});
   parser.process(app);
+  std::vector<bondsim::modeller::OutputPair> pairs;
+  if (parser.isSet(plotXY)) {
+    std::string error;
+    const auto parsed =
+        bondsim::modeller::parseOutputPairs(parser.value(plotXY).toStdString(), error);
+    if (!parsed) {
+      std::cerr << "bondsim: --plot-xy: " << error << "\n";
+      return 1;
+    }
+    pairs = *parsed;
+  }
 
   bondsim::modeller::ModellerWindow window(nullptr, parser.value(library));
   for (const QString& file : parser.positionalArguments())
     if (!window.openFile(file) && parser.isSet(screenshot)) return 1;
+  if (parser.isSet(size)) {
+    const QStringList wh = parser.value(size).split('x');
+    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
+      std::cerr << "bondsim: --size expects WxH, e.g. 1600x1000\n";
+      return 1;
+    }
+    window.resize(wh[0].toInt(), wh[1].toInt());
+  }
   window.show();
   auto* tab = window.currentTab();
   if (tab != nullptr && parser.isSet(open) &&
@@ -67,12 +98,37 @@ int main(int argc, char** argv) {
   if (tab != nullptr && parser.isSet(run)) {
     bondsim::modeller::RunChoice choice;
     choice.run = tab->document()->model().run;
+    choice.outputXY = pairs;
     window.run(choice);
     waitFor([&] { return !window.runPanel()->isRunning(); }, 600000);
+    if (!window.runPanel()->summary().startsWith("Run finished"))
+      std::cerr << "bondsim: " << window.runPanel()->summary().toStdString() << "\n";
+  }
+  if (parser.isSet(showPlot)) {
+    bondsim::ui::PlotWidget* plot = window.plotPanel()->plot(parser.value(showPlot));
+    if (plot == nullptr) {
+      std::cerr << "bondsim: no plot '" << parser.value(showPlot).toStdString() << "'\n";
+      return 1;
+    }
+    // the plot's page is the tab holding it
+    for (int i = 0; i < window.plotPanel()->count(); ++i)
+      if (window.plotPanel()->widget(i)->isAncestorOf(plot)) window.plotPanel()->setCurrentIndex(i);
+  }
+  std::unique_ptr<bondsim::modeller::RunDialog> runDialog;
+  if (parser.isSet(dialog)) {
+    if (tab == nullptr || parser.value(dialog) != "run") {
+      std::cerr << "bondsim: --dialog needs an open model and the word 'run'\n";
+      return 1;
+    }
+    runDialog = std::make_unique<bondsim::modeller::RunDialog>(
+        tab->document()->model().run, &window,
+        QString::fromStdString(tab->document()->model().name));
+    runDialog->show();
   }
   if (parser.isSet(screenshot)) {
     waitFor([] { return false; }, 300);
-    if (!window.grab().save(parser.value(screenshot))) {
+    QWidget* shown = runDialog ? static_cast<QWidget*>(runDialog.get()) : &window;
+    if (!shown->grab().save(parser.value(screenshot))) {
       std::cerr << "bondsim: cannot write '" << parser.value(screenshot).toStdString() << "'\n";
       return 1;
     }

@@ -30,3 +30,6 @@ bondsim_add_library(ipc
   PRIVATE_DEFS
     BOOST_INTERPROCESS_ENABLE_TIMEOUT_WHEN_LOCKING
     BOOST_INTERPROCESS_TIMEOUT_WHEN_LOCKING_DURATION_MS=300)
+
+# the run-side coupling of a compiled model to a viewer (needs bondsim::dae, so a target of its own)
+add_subdirectory(coupling)

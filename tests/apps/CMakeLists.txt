@@ -95,3 +95,17 @@ bondsim_add_qtest(bondsim_plot_widget_test
   LABELS e2e)
 target_compile_definitions(bondsim_run_test PRIVATE BONDSIM_APP="$<TARGET_FILE:bondsim>")
 add_dependencies(bondsim_run_test bondsim)
+
+# the modeller connected to a real headless viewer (bondsim3d --serve)
+bondsim_add_qtest(bondsim_connect_test
+  SOURCES bondsim_connect_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS ipc e2e)
+target_compile_definitions(bondsim_connect_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim_connect_test bondsim3d)
+
+# the flagship from the GUI: the full 50 s Robotino run and its path plot
+bondsim_add_qtest(bondsim_robotino_test
+  SOURCES bondsim_robotino_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)

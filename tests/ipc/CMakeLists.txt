@@ -61,3 +61,11 @@ target_compile_definitions(ipc_link_tests PRIVATE
   LINK_VIEWER_PATH="$<TARGET_FILE:link_viewer>"
   LINK_SIMULATOR_PATH="$<TARGET_FILE:link_simulator>")
 add_dependencies(ipc_link_tests link_viewer link_simulator)
+
+# bondsim::coupling: a compiled model run against the fake viewer process
+bondsim_add_gtest(coupling_tests
+  SOURCES coupling_test.cpp
+  LIBS bondsim::coupling bondsim_test_support
+  LABELS ipc)
+target_compile_definitions(coupling_tests PRIVATE LINK_VIEWER_PATH="$<TARGET_FILE:link_viewer>")
+add_dependencies(coupling_tests link_viewer)

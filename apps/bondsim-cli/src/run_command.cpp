@@ -3,19 +3,15 @@
 #include <chrono>
 #include <memory>
 
-#include <cmath>
-
-#include "bondsim/dae/model_dae.h"
+#include "bondsim/coupling/frame_grid.h"
+#include "bondsim/coupling/viewer_coupling.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/dae/solver_error.h"
 #include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/link_error.h"
-#include "bondsim/ipc/pacing.h"
-#include "bondsim/ipc/simulator_link.h"
 #include "csv_writer.h"
 #include "model_loading.h"
 #include "plot_output.h"
-#include "viewer_binding.h"
 
 namespace bondsim::cli {
 
@@ -38,34 +34,6 @@ dae::SolverOptions solverOptions(const bondgraph::Model& model, const RunOptions
   return s;
 }
 
-// true when t is a whole multiple of h (relative 1e-9), or the end time
-bool onGrid(double t, double h, double end) {
-  const double k = t / h;
-  return std::abs(k - std::round(k)) <= 1e-9 * std::max(1.0, k) || t == end;
-}
-
-// the coarsest grid holding both the output grid h and the frame grid 1/fps
-double commonGrid(double h, double fps) {
-  const double frame = 1.0 / fps;
-  for (int n = 1; n <= 1000; ++n) {
-    const double g = frame / n;
-    if (g > h * (1 + 1e-12)) continue;
-    const double m = h / g;
-    if (std::abs(m - std::round(m)) <= 1e-9 * m) return g;
-  }
-  throw std::runtime_error("the output interval " + formatCsvNumber(h) +
-                           " s and the frame interval 1/" + formatCsvNumber(fps) +
-                           " s have no common grid; choose an output interval that divides it");
-}
-
-// a viewer session for the run: the link, its pacer and the name mapping
-struct Session {
-  ViewerBinding binding;
-  std::optional<ipc::SimulatorLink> link;
-  std::optional<ipc::FramePacer> pacer;
-  double appliedReply = -1.0;  // frame time of the reply last copied into the model, s
-};
-
 }  // namespace
 
 int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& err) {
@@ -81,28 +49,25 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     const double outputInterval = solver.outputInterval;
 
     // live coupling: the solver runs on a grid that holds every frame time k / fps
-    std::optional<Session> session;
+    std::unique_ptr<coupling::ViewerCoupling> session;
     if (options.connect) {
-      session.emplace();
-      session->binding = bindToViewer(loaded.model, compiled);
-      const std::string channel =
-          options.channel.empty() ? ipc::defaultChannelName() : options.channel;
-      session->link.emplace(ipc::SimulatorLink::connect(
-          channel, session->binding.hello,
-          std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000))));
-      for (const auto& w : session->link->bindingReport().warnings) {
+      coupling::CouplingOptions link;
+      link.channel = options.channel;
+      link.pacing.fps = options.fps;
+      link.pacing.mode = ipc::parsePacingMode(options.pace);
+      link.pacing.onViewerLost = ipc::parseViewerLossPolicy(options.onViewerLost);
+      link.connectTimeout =
+          std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000));
+      link.onLost = [&err](const std::string& why) {
+        err << "bondsim-cli: viewer lost: " << why << "\n";
+      };
+      session = std::make_unique<coupling::ViewerCoupling>(loaded.model, compiled, link);
+      for (const auto& w : session->link().bindingReport().warnings) {
         err << "bondsim-cli: viewer: " << w << "\n";
       }
-      session->link->setLostHandler(
-          [&err](const std::string& why) { err << "bondsim-cli: viewer lost: " << why << "\n"; });
-      ipc::PacingOptions pacing;
-      pacing.fps = options.fps;
-      pacing.mode = ipc::parsePacingMode(options.pace);
-      pacing.onViewerLost = ipc::parseViewerLossPolicy(options.onViewerLost);
-      session->pacer.emplace(*session->link, pacing);
-      solver.outputInterval = commonGrid(outputInterval, options.fps);
+      solver.outputInterval = session->solverInterval(outputInterval);
       if (!options.quiet) {
-        err << "bondsim-cli: connected to viewer channel '" << channel << "' at "
+        err << "bondsim-cli: connected to viewer channel '" << session->channel() << "' at "
             << formatCsvNumber(options.fps) << " FPS, " << options.pace << " pacing\n";
       }
     }
@@ -117,26 +82,11 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     const auto start = Clock::now();
     auto lastReport = start;
     std::vector<double> row;
-    std::vector<double> joints;
     const dae::SimulationResult result = dae::simulateWithSystem(
         compiled, solver, [&](const dae::OutputRow& r, dae::ModelDae& system) {
           if (session) {
-            // frame out, then the newest reply into the ipc outputs (sample and hold)
-            joints.clear();
-            for (std::size_t c : session->binding.channels) joints.push_back(r.channels[c]);
-            if (session->pacer->atOutput(r.time, joints) == ipc::PaceAction::Stop) return false;
-            const auto& reply = session->link->lastReply();
-            if (reply && reply->frameTime != session->appliedReply) {
-              session->appliedReply = reply->frameTime;
-              for (const ProbeSource& p : session->binding.probes) {
-                const double v = p.probe < 0         ? reply->frameTime
-                                 : p.coordinate == 0 ? reply->probes[p.probe].x
-                                 : p.coordinate == 1 ? reply->probes[p.probe].y
-                                                     : reply->probes[p.probe].z;
-                system.setExternalInput(p.external, v);
-              }
-            }
-            if (!onGrid(r.time, outputInterval, solver.endTime)) return true;
+            if (!session->atRow(r, system)) return false;
+            if (!coupling::onOutputGrid(r.time, outputInterval, solver.endTime)) return true;
           }
           row.assign(1, r.time);
           row.insert(row.end(), r.channels.begin(), r.channels.end());
@@ -156,10 +106,9 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     if (csv) csv->finish();
     bool lostViewer = false;
     if (session) {
-      const auto stats = session->pacer->finish();
+      const auto stats = session->finish();
       if (!options.quiet) err << "bondsim-cli: " << ipc::summary(stats) << "\n";
-      lostViewer = session->link->viewerLost();
-      session->link->close();
+      lostViewer = session->viewerLost();
     }
     if (!options.plot.empty() && options.plotXY.empty()) {
       plot.save(options.plot, options.plotSize, loaded.model.name);

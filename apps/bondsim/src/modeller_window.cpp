@@ -81,9 +81,10 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
            : tr("Build failed: %1")
                  .arg(QString::fromStdString(build_->result().errors.front().text)));
   });
-  connect(run_, &RunPanel::finished, this, [this](bool ok) {
-    statusBar()->showMessage(ok ? tr("Run finished") : tr("Run failed"));
-  });
+  connect(run_, &RunPanel::finished, this,
+          [this](bool ok) { statusBar()->showMessage(ok ? tr("Run finished") : run_->summary()); });
+  connect(run_, &RunPanel::linkStateChanged, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
   addAction(file, "new", tr("&New"), QKeySequence::New, [this] { newModel(); });
@@ -431,7 +432,8 @@ bool ModellerWindow::run(const RunChoice& choice) {
 void ModellerWindow::openRunDialog() {
   DocumentTab* t = currentTab();
   if (t == nullptr) return;
-  RunDialog dialog(t->document()->model().run, this);
+  RunDialog dialog(t->document()->model().run, this,
+                   QString::fromStdString(t->document()->model().name));
   if (dialog.exec() == QDialog::Accepted) run(dialog.choice());
 }
 

@@ -4,6 +4,7 @@
 #include <QMessageBox>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -76,9 +77,10 @@ ui::PlotWidget* addPlotTab(QTabWidget* tabs, const QString& name) {
 
 }  // namespace
 
-void PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
-                      const std::vector<std::string>& channels,
-                      const std::vector<std::string>& outputs) {
+std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
+                             const std::vector<std::string>& channels,
+                             const std::vector<std::string>& outputs,
+                             const std::vector<OutputPair>& xy) {
   while (count() > 0) {
     QWidget* w = widget(0);
     removeTab(0);
@@ -137,13 +139,45 @@ void PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
     }
     plot->setData(data);
   }
+  // pairs of named outputs, y over x, at equal scales
+  std::string problem;
+  const auto index = [&](const std::string& name) {
+    const auto it = std::find(outputs.begin(), outputs.end(), name);
+    if (it == outputs.end() && problem.empty())
+      problem = "x-y plot of outputs: the model has no named output '" + name + "'";
+    return it == outputs.end() ? -1 : static_cast<int>(it - outputs.begin());
+  };
+  ui::PlotData pairs;
+  std::vector<Curve> pairCurves;
+  for (const OutputPair& p : xy) {
+    const int x = index(p.x), y = index(p.y);
+    if (x < 0 || y < 0) continue;
+    pairCurves.push_back({nullptr, static_cast<int>(pairs.series.size()), x, y, true});
+    pairs.series.push_back({p.y + " over " + p.x, {}, {}});
+    pairs.xLabel += (pairs.xLabel.empty() ? "" : ", ") + p.x;
+    pairs.yLabel += (pairs.yLabel.empty() ? "" : ", ") + p.y;
+  }
+  if (!pairs.series.empty()) {
+    ui::PlotWidget* plot = addPlotTab(this, "outputs x-y");
+    named_.emplace_back("outputs x-y", plot);
+    pairs.title = tr("Named outputs: ").toStdString();
+    for (std::size_t i = 0; i < pairs.series.size(); ++i)
+      pairs.title += (i > 0 ? ", " : "") + pairs.series[i].name;
+    pairs.equalAspect = true;
+    for (Curve& c : pairCurves) {
+      c.plot = plot;
+      curves_.push_back(c);
+    }
+    plot->setData(pairs);
+  }
+  return problem;
 }
 
 void PlotPanel::addRows(const std::vector<dae::OutputRow>& rows) {
   for (const auto& row : rows) {
     for (const auto& c : curves_) {
       const auto& values = c.fromOutputs ? row.outputs : row.channels;
-      if (c.yChannel >= static_cast<int>(values.size())) continue;
+      if (std::max(c.xChannel, c.yChannel) >= static_cast<int>(values.size())) continue;
       const double x = c.xChannel < 0 ? row.time : values[c.xChannel];
       c.plot->appendPoint(c.series, x, values[c.yChannel]);
     }

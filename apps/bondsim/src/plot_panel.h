@@ -6,6 +6,7 @@
 
 #include "bondsim/bondgraph/element_kind.h"
 #include "bondsim/dae/simulation.h"
+#include "output_pairs.h"
 
 namespace bondsim::ui {
 class PlotWidget;
@@ -26,17 +27,21 @@ struct DisplayInfo {
 std::vector<DisplayInfo> collectDisplays(const ModelDocument& doc);
 
 /// The plots of a run: one tab per display (an x-t plot draws each input against time, an x-y
-/// plot its first input against its second, at equal scales) and one for the named outputs.
-/// Each tab has zoom and PNG / CSV export buttons.
+/// plot its first input against its second, at equal scales), one for the named outputs over
+/// time, and, when asked, an "outputs x-y" tab with pairs of named outputs at equal scales (e.g.
+/// the path Yc over Xc with Yref over Xref). Each tab has zoom and PNG / CSV export buttons.
 class PlotPanel : public QTabWidget {
   Q_OBJECT
 
  public:
   /// An empty panel.
   explicit PlotPanel(QWidget* parent = nullptr);
-  /// Makes the plots for a run's channels and outputs.
-  void setUp(const std::vector<DisplayInfo>& displays, const std::vector<std::string>& channels,
-             const std::vector<std::string>& outputs);
+  /// Makes the plots for a run's channels and outputs (and the pairs of outputs in `xy`).
+  /// Returns why a pair was left out ("" when none was): it names an unknown output.
+  std::string setUp(const std::vector<DisplayInfo>& displays,
+                    const std::vector<std::string>& channels,
+                    const std::vector<std::string>& outputs,
+                    const std::vector<OutputPair>& xy = {});
   /// Adds rows to the plots (call refresh() to draw them).
   void addRows(const std::vector<dae::OutputRow>& rows);
   /// Draws the points added since the last refresh.
@@ -50,7 +55,7 @@ class PlotPanel : public QTabWidget {
   struct Curve {
     ui::PlotWidget* plot;
     int series;
-    int xChannel;  ///< -1 = time
+    int xChannel;  ///< -1 = time; else like yChannel
     int yChannel;  ///< index into channels, or into outputs when fromOutputs
     bool fromOutputs;
   };

@@ -1,6 +1,7 @@
 #include "run_dialog.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLabel>
@@ -10,6 +11,9 @@
 #include <QSpinBox>
 #include <charconv>
 #include <optional>
+
+#include "bondsim/ipc/channel_error.h"
+#include "bondsim/ipc/channel_name.h"
 
 namespace bondsim::modeller {
 
@@ -32,15 +36,21 @@ std::optional<double> number(const QLineEdit* e) {
 
 }  // namespace
 
-RunDialog::RunDialog(const bondgraph::RunSettings& run, QWidget* parent)
+RunDialog::RunDialog(const bondgraph::RunSettings& run, QWidget* parent, const QString& model)
     : QDialog(parent),
+      base_(run),
+      model_(model),
       end_(new QLineEdit(text(run.endTime))),
       interval_(new QLineEdit(text(run.outputInterval))),
       maxStep_(new QLineEdit(text(run.maxStep))),
       atol_(new QLineEdit(text(run.absTol))),
       rtol_(new QLineEdit(text(run.relTol))),
+      channel_(new QLineEdit),
+      outputXY_(new QLineEdit),
       fps_(new QSpinBox),
       viewer_(new QCheckBox(tr("Connect to the 3D viewer"))),
+      pace_(new QComboBox),
+      loss_(new QComboBox),
       error_(new QLabel),
       buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel)) {
   setWindowTitle(tr("Run"));
@@ -48,19 +58,41 @@ RunDialog::RunDialog(const bondgraph::RunSettings& run, QWidget* parent)
   fps_->setRange(1, 120);
   fps_->setValue(settings.value("run/fps", 25).toInt());
   viewer_->setChecked(settings.value("run/connectViewer", false).toBool());
+  channel_->setPlaceholderText(QString::fromStdString(ipc::defaultChannelName()));
+  channel_->setText(settings.value("run/channel", QString()).toString());
+  pace_->addItem(tr("Realtime: one simulated second per second"), "realtime");
+  pace_->addItem(tr("Fast: as fast as the viewer answers"), "fast");
+  pace_->setCurrentIndex(settings.value("run/pace").toString() == "fast" ? 1 : 0);
+  loss_->addItem(tr("Stop the run"), "stop");
+  loss_->addItem(tr("Continue without the viewer"), "continue");
+  loss_->setCurrentIndex(settings.value("run/onViewerLost").toString() == "continue" ? 1 : 0);
+  outputXY_->setPlaceholderText(tr("e.g. Xc:Yc, Xref:Yref"));
+  outputXY_->setText(settings.value("run/outputXY/" + model_).toString());
   auto* form = new QFormLayout(this);
   form->addRow(tr("Simulation time [s]"), end_);
   form->addRow(tr("Output interval [s]"), interval_);
   form->addRow(tr("Maximum step [s] (0 = no limit)"), maxStep_);
   form->addRow(tr("Absolute error"), atol_);
   form->addRow(tr("Relative error"), rtol_);
+  form->addRow(tr("X-Y plot of outputs"), outputXY_);
   form->addRow(tr("Frames per second"), fps_);
   form->addRow(viewer_);
+  form->addRow(tr("Pipe name"), channel_);
+  form->addRow(tr("Pacing"), pace_);
+  form->addRow(tr("If the viewer is lost"), loss_);
   error_->setStyleSheet("color: #b00000");
   form->addRow(error_);
   form->addRow(buttons_);
-  for (QLineEdit* e : {end_, interval_, maxStep_, atol_, rtol_})
+  for (QLineEdit* e : {end_, interval_, maxStep_, atol_, rtol_, channel_, outputXY_})
     connect(e, &QLineEdit::textChanged, this, &RunDialog::validate);
+  // the pipe options matter only when connecting
+  const auto enableViewerOptions = [this] {
+    for (QWidget* w : std::initializer_list<QWidget*>{channel_, pace_, loss_})
+      w->setEnabled(viewer_->isChecked());
+    validate();
+  };
+  connect(viewer_, &QCheckBox::toggled, this, enableViewerOptions);
+  enableViewerOptions();
   connect(buttons_, &QDialogButtonBox::accepted, this, [this] {
     saveSettings();
     accept();
@@ -75,6 +107,8 @@ QLineEdit* RunDialog::field(const QString& name) const {
   if (name == "max-step") return maxStep_;
   if (name == "atol") return atol_;
   if (name == "rtol") return rtol_;
+  if (name == "channel") return channel_;
+  if (name == "outputs-xy") return outputXY_;
   return nullptr;
 }
 
@@ -90,6 +124,17 @@ void RunDialog::validate() {
   need(maxStep_, tr("maximum step"), true);
   need(atol_, tr("absolute error"), false);
   need(rtol_, tr("relative error"), false);
+  std::string pairsError;
+  if (problem.isEmpty() && !parseOutputPairs(outputXY_->text().toStdString(), pairsError))
+    problem = tr("x-y plot of outputs: %1").arg(QString::fromStdString(pairsError));
+  const QString pipe = channel_->text().trimmed();
+  if (problem.isEmpty() && viewer_->isChecked() && !pipe.isEmpty()) {
+    try {
+      ipc::validateChannelName(pipe.toStdString());
+    } catch (const ipc::ChannelError& e) {
+      problem = tr("pipe name: %1").arg(QString::fromStdString(e.what()));
+    }
+  }
   error_->setText(problem);
   buttons_->button(QDialogButtonBox::Ok)->setEnabled(problem.isEmpty());
 }
@@ -98,8 +143,13 @@ bool RunDialog::isValid() const {
   return error_->text().isEmpty();
 }
 
+QString RunDialog::errorText() const {
+  return error_->text();
+}
+
 RunChoice RunDialog::choice() const {
   RunChoice c;
+  c.run = base_;
   c.run.endTime = number(end_).value_or(c.run.endTime);
   c.run.outputInterval = number(interval_).value_or(c.run.outputInterval);
   c.run.maxStep = number(maxStep_).value_or(c.run.maxStep);
@@ -107,6 +157,12 @@ RunChoice RunDialog::choice() const {
   c.run.relTol = number(rtol_).value_or(c.run.relTol);
   c.framesPerSecond = fps_->value();
   c.connectToViewer = viewer_->isChecked();
+  c.channel = channel_->text().trimmed().toStdString();
+  c.pace = pace_->currentIndex() == 1 ? ipc::PacingMode::Fast : ipc::PacingMode::Realtime;
+  c.onViewerLost =
+      loss_->currentIndex() == 1 ? ipc::ViewerLossPolicy::Continue : ipc::ViewerLossPolicy::Stop;
+  std::string ignored;
+  c.outputXY = parseOutputPairs(outputXY_->text().toStdString(), ignored).value_or(c.outputXY);
   return c;
 }
 
@@ -114,6 +170,10 @@ void RunDialog::saveSettings() const {
   QSettings settings;
   settings.setValue("run/fps", fps_->value());
   settings.setValue("run/connectViewer", viewer_->isChecked());
+  settings.setValue("run/channel", channel_->text().trimmed());
+  settings.setValue("run/pace", pace_->currentData().toString());
+  settings.setValue("run/onViewerLost", loss_->currentData().toString());
+  settings.setValue("run/outputXY/" + model_, outputXY_->text().trimmed());
 }
 
 }  // namespace bondsim::modeller

@@ -6,6 +6,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <chrono>
+#include <optional>
 
 #include "model_document.h"
 #include "plot_panel.h"
@@ -18,6 +20,7 @@ RunPanel::RunPanel(PlotPanel* plots, QWidget* parent)
       plots_(plots),
       progress_(new QProgressBar),
       stop_(new QPushButton(tr("Stop"))),
+      link_(new QLabel),
       summary_(new QLabel(tr("No run yet."))),
       timer_(new QTimer(this)) {
   auto* layout = new QVBoxLayout(this);
@@ -27,6 +30,10 @@ RunPanel::RunPanel(PlotPanel* plots, QWidget* parent)
   row->addWidget(progress_, 1);
   row->addWidget(stop_);
   layout->addLayout(row);
+  link_->setWordWrap(true);
+  link_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  link_->hide();
+  layout->addWidget(link_);
   summary_->setWordWrap(true);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(summary_);
@@ -51,13 +58,36 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
   options.maxStep = choice.run.maxStep;
   options.relativeTolerance = choice.run.relTol;
   options.absoluteTolerance = choice.run.absTol;
-  worker_ = new SimulationWorker(doc.model(), options, this);
+  options.suppressAlgebraicErrorTest = choice.run.suppressAlgebraicErrorTest;
+  std::optional<coupling::CouplingOptions> viewer;
+  if (choice.connectToViewer) {
+    viewer.emplace();
+    viewer->channel = choice.channel;
+    viewer->pacing.fps = choice.framesPerSecond;
+    viewer->pacing.mode = choice.pace;
+    viewer->pacing.onViewerLost = choice.onViewerLost;
+    viewer->connectTimeout =
+        std::chrono::milliseconds(static_cast<long>(choice.connectTimeout * 1000));
+  }
+  worker_ = new SimulationWorker(doc.model(), options, viewer, this);
+  link_->setVisible(choice.connectToViewer);
+  link_->clear();
+  connect(
+      worker_, &SimulationWorker::linkStateChanged, this,
+      [this](const QString& text) {
+        link_->setText(text);
+        Q_EMIT linkStateChanged(text);
+      },
+      Qt::QueuedConnection);
   plotsReady_ = false;
   const std::vector<DisplayInfo> displays = collectDisplays(doc);
   connect(
       worker_, &SimulationWorker::modelBuilt, this,
-      [this, displays] {
-        plots_->setUp(displays, worker_->channelNames(), worker_->outputNames());
+      [this, displays, xy = choice.outputXY] {
+        const std::string problem =
+            plots_->setUp(displays, worker_->channelNames(), worker_->outputNames(), xy);
+        if (!problem.empty())
+          summary_->setText(tr("Running ... (%1)").arg(QString::fromStdString(problem)));
         plotsReady_ = true;
       },
       Qt::QueuedConnection);
@@ -101,6 +131,10 @@ void RunPanel::drain() {
 
 QString RunPanel::summary() const {
   return summary_->text();
+}
+
+QString RunPanel::linkState() const {
+  return link_->text();
 }
 
 }  // namespace bondsim::modeller

@@ -16,8 +16,9 @@ class ModelDocument;
 class PlotPanel;
 class SimulationWorker;
 
-/// Runs a model in a worker thread: a progress bar (model time / end time), Stop, and the
-/// solver statistics at the end; the plots are fed at the chosen frame rate while it runs.
+/// Runs a model in a worker thread: a progress bar (model time / end time), Stop, the viewer
+/// link's state when the run is connected to bondsim3d, and the solver statistics at the end;
+/// the plots are fed at the chosen frame rate while it runs.
 class RunPanel : public QWidget {
   Q_OBJECT
 
@@ -35,10 +36,14 @@ class RunPanel : public QWidget {
   QProgressBar* progressBar() const { return progress_; }
   /// The statistics or error text of the last run.
   QString summary() const;
+  /// The viewer link's state ("" for a run without the viewer).
+  QString linkState() const;
 
  Q_SIGNALS:
   /// The run ended; `ok` is false when it failed.
   void finished(bool ok);
+  /// The viewer link changed (connecting, connected, lost, closed).
+  void linkStateChanged(const QString& text);
 
  private:
   void drain();
@@ -46,6 +51,7 @@ class RunPanel : public QWidget {
   PlotPanel* plots_;
   QProgressBar* progress_;
   QPushButton* stop_;
+  QLabel* link_;
   QLabel* summary_;
   QTimer* timer_;
   SimulationWorker* worker_ = nullptr;

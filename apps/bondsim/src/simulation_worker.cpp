@@ -1,16 +1,52 @@
 #include "simulation_worker.h"
 
+#include <charconv>
+#include <chrono>
 #include <cstdio>
 
+#include "bondsim/coupling/frame_grid.h"
 #include "bondsim/dae/solver_error.h"
+#include "bondsim/ipc/channel_name.h"
+#include "bondsim/ipc/link_error.h"
 #include "edit_command.h"
 #include "model_build.h"
 
 namespace bondsim::modeller {
 
+namespace {
+
+// shortest locale-independent text of a number
+std::string number(double v) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
+// "Connected to viewer 'X' at 20 FPS, fast pacing"
+QString connectedText(const coupling::ViewerCoupling& c, const coupling::CouplingOptions& o) {
+  return QObject::tr("Connected to viewer '%1' at %2 FPS, %3 pacing")
+      .arg(QString::fromStdString(c.channel()), QString::fromStdString(number(o.pacing.fps)),
+           QString::fromLatin1(ipc::toString(o.pacing.mode).data()));
+}
+
+// why a connection failed, in words a user can act on
+std::string connectError(const ipc::LinkError& e, const std::string& channel, double timeout) {
+  const std::string what = e.what();
+  if (what.rfind("no binding report", 0) == 0) {
+    return "no viewer answered on pipe '" + channel + "' within " + number(timeout) +
+           " s: start bondsim3d and open the pipe '" + channel +
+           "' (Scene > Open Pipe), or run bondsim3d --serve " + channel;
+  }
+  return "cannot connect to the viewer on pipe '" + channel + "': " + what;
+}
+
+}  // namespace
+
 SimulationWorker::SimulationWorker(const bondgraph::Model& model, dae::SolverOptions options,
-                                   QObject* parent)
-    : QThread(parent), model_(cloneModel(model)), options_(std::move(options)) {}
+                                   std::optional<coupling::CouplingOptions> viewer, QObject* parent)
+    : QThread(parent),
+      model_(cloneModel(model)),
+      options_(std::move(options)),
+      viewer_(std::move(viewer)) {}
 
 std::vector<dae::OutputRow> SimulationWorker::takeRows() {
   std::lock_guard lock(mutex_);
@@ -29,6 +65,12 @@ std::vector<std::string> SimulationWorker::outputNames() const {
   return outputs_;
 }
 
+bool SimulationWorker::push(const dae::OutputRow& row) {
+  std::lock_guard lock(mutex_);
+  rows_.push_back(row);
+  return !stopRequested_.load();
+}
+
 void SimulationWorker::run() {
   const BuildResult build = buildModel(model_);
   if (!build.compiled) {
@@ -42,18 +84,65 @@ void SimulationWorker::run() {
   }
   built_ = true;
   Q_EMIT modelBuilt();
+  std::unique_ptr<coupling::ViewerCoupling> link;
   try {
-    result_ = dae::simulate(*build.compiled, options_, [this](const dae::OutputRow& row) {
-      std::lock_guard lock(mutex_);
-      rows_.push_back(row);
-      return !stopRequested_.load();
-    });
+    dae::SolverOptions solver = options_;
+    if (viewer_) {
+      // connect first: the solver grid must hold every frame time
+      coupling::CouplingOptions o = *viewer_;
+      const std::string channel = o.channel.empty() ? ipc::defaultChannelName() : o.channel;
+      Q_EMIT linkStateChanged(
+          tr("Connecting to the viewer on pipe '%1' ...").arg(QString::fromStdString(channel)));
+      o.onLost = [this](const std::string& why) {
+        Q_EMIT linkStateChanged(tr("Viewer lost: %1").arg(QString::fromStdString(why)));
+      };
+      try {
+        link = std::make_unique<coupling::ViewerCoupling>(model_, *build.compiled, o);
+      } catch (const ipc::BindingRefused& e) {
+        Q_EMIT linkStateChanged(tr("Not connected: the viewer refused the model"));
+        throw std::runtime_error(std::string("the viewer refused the model: ") + e.what());
+      } catch (const ipc::LinkError& e) {
+        Q_EMIT linkStateChanged(
+            tr("Not connected: no viewer on pipe '%1'").arg(QString::fromStdString(channel)));
+        throw std::runtime_error(
+            connectError(e, channel, std::chrono::duration<double>(o.connectTimeout).count()));
+      }
+      Q_EMIT linkStateChanged(connectedText(*link, o));
+      solver.outputInterval = link->solverInterval(options_.outputInterval);
+    }
+    const double h = options_.outputInterval;
+    result_ = dae::simulateWithSystem(*build.compiled, solver,
+                                      [&](const dae::OutputRow& row, dae::ModelDae& system) {
+                                        if (link) {
+                                          if (stopRequested_.load() || !link->atRow(row, system))
+                                            return false;
+                                          if (!coupling::onOutputGrid(row.time, h, solver.endTime))
+                                            return true;
+                                        }
+                                        return push(row);
+                                      });
   } catch (const dae::SolverError& e) {
     char t[64];
     std::snprintf(t, sizeof t, "%.6g", e.time());
     error_ = std::string("solver failed at t = ") + t + " s: " + e.what();
   } catch (const std::exception& e) {
     error_ = e.what();
+  }
+  // close the link cleanly (bye), whatever ended the run
+  if (link) {
+    viewerStats_ = link->finish();
+    const QString counts = QString::fromStdString(ipc::summary(*viewerStats_));
+    Q_EMIT linkStateChanged(
+        viewerStats_->viewerLost
+            ? tr("Viewer lost: %1").arg(QString::fromStdString(viewerStats_->lostReason))
+            : tr("Viewer session on pipe '%1' closed: %2")
+                  .arg(QString::fromStdString(link->channel()), counts));
+    if (error_.empty() && viewerStats_->viewerLost &&
+        viewer_->pacing.onViewerLost == ipc::ViewerLossPolicy::Stop &&
+        result_.run.finalTime < options_.endTime) {
+      error_ = "the run stopped at t = " + number(result_.run.finalTime) +
+               " s because the viewer was lost: " + viewerStats_->lostReason;
+    }
   }
 }
 
@@ -68,7 +157,9 @@ std::string SimulationWorker::statisticsText() const {
                 result_.events, s.steps, s.residualEvaluations, s.jacobianEvaluations,
                 s.nonlinearIterations, s.errorTestFailures, s.nonlinearConvergenceFailures,
                 s.wallTimeSeconds);
-  return text;
+  std::string out = text;
+  if (viewerStats_) out += "\nviewer: " + ipc::summary(*viewerStats_);
+  return out;
 }
 
 }  // namespace bondsim::modeller

@@ -1,29 +1,36 @@
 #pragma once
 
+#include <QString>
 #include <QThread>
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bondsim/bondgraph/model.h"
+#include "bondsim/coupling/viewer_coupling.h"
 #include "bondsim/dae/simulation.h"
+#include "bondsim/ipc/pacing_stats.h"
 
 namespace bondsim::modeller {
 
-/// Builds and runs a copy of a model in its own thread. Output rows collect in a buffer that
-/// the GUI drains at screen rate (takeRows); stop() ends the run at the next output row.
+/// Builds and runs a copy of a model in its own thread, optionally connected to a bondsim3d
+/// viewer (bondsim::coupling, as `bondsim-cli run --connect` does). Output rows collect in a
+/// buffer that the GUI drains at screen rate (takeRows); stop() ends the run at the next output
+/// row and, when connected, closes the link with a bye.
 class SimulationWorker : public QThread {
   Q_OBJECT
 
  public:
-  /// A worker for `model` (copied) with `options`.
+  /// A worker for `model` (copied) with `options`; with `viewer` set it runs connected.
   SimulationWorker(const bondgraph::Model& model, dae::SolverOptions options,
+                   std::optional<coupling::CouplingOptions> viewer = std::nullopt,
                    QObject* parent = nullptr);
   /// Asks the run to stop at the next output row.
   void stop() { stopRequested_ = true; }
-  /// The rows produced since the last call.
+  /// The rows produced since the last call (on the output grid only, also when connected).
   std::vector<dae::OutputRow> takeRows();
   /// Channel names (valid once built()).
   std::vector<std::string> channelNames() const;
@@ -35,22 +42,30 @@ class SimulationWorker : public QThread {
   const dae::SimulationResult& result() const { return result_; }
   /// The failure text, "" when the run succeeded.
   const std::string& error() const { return error_; }
-  /// The statistics as readable lines.
+  /// The statistics as readable lines (with the viewer's frame counts when connected).
   std::string statisticsText() const;
   /// The options of the run.
   const dae::SolverOptions& options() const { return options_; }
+  /// The frame counts of a connected run (valid after finished).
+  const std::optional<ipc::PacingStats>& viewerStats() const { return viewerStats_; }
 
  Q_SIGNALS:
   /// The model compiled; channel and output names are known.
   void modelBuilt();
+  /// The viewer link changed: "Connecting to ...", "Connected to viewer ...", "Viewer lost:
+  /// ...", and at the end the frame counts. Emitted from the worker thread.
+  void linkStateChanged(const QString& text);
 
  protected:
   /// Compiles and simulates.
   void run() override;
 
  private:
+  bool push(const dae::OutputRow& row);
+
   bondgraph::Model model_;
   dae::SolverOptions options_;
+  std::optional<coupling::CouplingOptions> viewer_;
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> built_{false};
   mutable std::mutex mutex_;
@@ -58,6 +73,7 @@ class SimulationWorker : public QThread {
   std::vector<std::string> channels_, outputs_;
   dae::SimulationResult result_;
   std::string error_;
+  std::optional<ipc::PacingStats> viewerStats_;
 };
 
 }  // namespace bondsim::modeller

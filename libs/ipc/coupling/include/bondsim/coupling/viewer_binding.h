@@ -7,7 +7,7 @@
 #include "bondsim/dae/compiled_model.h"
 #include "bondsim/ipc/message.h"
 
-namespace bondsim::cli {
+namespace bondsim::coupling {
 
 /// Where one ipc output element takes its value from in a viewer reply.
 struct ProbeSource {
@@ -28,4 +28,4 @@ struct ViewerBinding {
 /// do not match its ports (see docs/modelling-semantics.md).
 ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledModel& compiled);
 
-}  // namespace bondsim::cli
+}  // namespace bondsim::coupling

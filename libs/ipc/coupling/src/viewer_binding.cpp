@@ -1,4 +1,4 @@
-#include "viewer_binding.h"
+#include "bondsim/coupling/viewer_binding.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace bondsim::cli {
+namespace bondsim::coupling {
 
 namespace {
 
@@ -41,7 +41,7 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   }
   if (ipcBlock == nullptr) {
     throw std::runtime_error(model.sourceFile +
-                             ": --connect needs an ipc block in the top document");
+                             ": a viewer connection needs an ipc block in the top document");
   }
   const std::string where = model.sourceFile + ":" + std::to_string(ipcBlock->line) +
                             ": <component name=\"" + ipcBlock->name + "\">: ";
@@ -97,4 +97,4 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   return b;
 }
 
-}  // namespace bondsim::cli
+}  // namespace bondsim::coupling

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bondsim/bondgraph/model.h"
+#include "bondsim/coupling/viewer_binding.h"
+#include "bondsim/dae/compiled_model.h"
+#include "bondsim/dae/simulation.h"
+#include "bondsim/ipc/pacing.h"
+#include "bondsim/ipc/simulator_link.h"
+
+namespace bondsim::dae {
+class ModelDae;
+}
+
+namespace bondsim::coupling {
+
+/// How a run connects to a viewer.
+struct CouplingOptions {
+  std::string channel;                              ///< pipe name; "" = ipc::defaultChannelName()
+  ipc::PacingOptions pacing;                        ///< frame rate, realtime or fast, on loss
+  std::chrono::milliseconds connectTimeout{10000};  ///< wait this long for a viewer's answer
+  std::function<void(const std::string&)> onLost;   ///< called once with the reason, or empty
+};
+
+/// One run of a compiled model driving a viewer: binds the model's top-level ipc block, connects
+/// over libs/ipc, sends a frame at every frame time k / fps and copies the newest reply into the
+/// ipc block's outputs (sample and hold, so a reply shows one frame later). The solver must
+/// output on solverInterval() so that every frame time is an output time.
+class ViewerCoupling {
+ public:
+  /// Binds and connects. Throws std::runtime_error naming the ipc block when its properties do
+  /// not fit, ipc::BindingRefused when the viewer refuses the names, ipc::LinkError when no
+  /// viewer answers within the timeout (and std::invalid_argument for a bad frame rate).
+  ViewerCoupling(const bondgraph::Model& model, const dae::CompiledModel& compiled,
+                 const CouplingOptions& options);
+  /// Says bye if the link is still open.
+  ~ViewerCoupling();
+  ViewerCoupling(const ViewerCoupling&) = delete;
+  ViewerCoupling& operator=(const ViewerCoupling&) = delete;
+
+  /// The output interval the solver must use for output interval `h` (s): both grids in one.
+  double solverInterval(double h) const;
+  /// At each solver output row: sends the frame when due and sets the ipc outputs of `system`
+  /// from a new reply. False when the run must stop (viewer lost under the stop policy).
+  bool atRow(const dae::OutputRow& row, dae::ModelDae& system);
+  /// Waits for the replies still in flight, sends bye and closes the link; returns the counts.
+  /// Safe to call twice (the second call returns the same counts).
+  ipc::PacingStats finish();
+
+  /// The channel actually used.
+  const std::string& channel() const { return channel_; }
+  /// The link (its binding report, reply history, lost state).
+  const ipc::SimulatorLink& link() const { return *link_; }
+  /// The binding of the model's ipc block.
+  const ViewerBinding& binding() const { return binding_; }
+  /// True once the viewer is lost.
+  bool viewerLost() const { return link_->viewerLost(); }
+
+ private:
+  ViewerBinding binding_;
+  std::string channel_;
+  std::unique_ptr<ipc::SimulatorLink> link_;
+  std::unique_ptr<ipc::FramePacer> pacer_;
+  ipc::PacingOptions pacing_;
+  std::vector<double> joints_;  // joint values of the frame being sent, rad or m
+  double appliedReply_ = -1.0;  // frame time of the reply last copied into the model, s
+  bool finished_ = false;
+  ipc::PacingStats stats_;
+};
+
+}  // namespace bondsim::coupling
