@@ -100,8 +100,10 @@ TEST(CouplingRun, NoViewerIsALinkErrorAfterTheTimeout) {
     coupling::ViewerCoupling c(model, compiled, o);
     FAIL() << "expected an error";
   } catch (const ipc::LinkError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "no binding report from the viewer on channel '" + o.channel + "' within 300 ms");
+    const std::string base = "bondsim." + std::to_string(getuid()) + "." + o.channel;
+    EXPECT_EQ(std::string(e.what()), "no viewer is serving channel '" + o.channel + "': queues '" +
+                                         base + ".to-viewer' and '" + base +
+                                         ".to-sim' did not both appear within 300 ms");
   }
 }
 

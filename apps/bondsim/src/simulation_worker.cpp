@@ -31,7 +31,7 @@ QString connectedText(const coupling::ViewerCoupling& c, const coupling::Couplin
 // why a connection failed, in words a user can act on
 std::string connectError(const ipc::LinkError& e, const std::string& channel, double timeout) {
   const std::string what = e.what();
-  if (what.rfind("no binding report", 0) == 0) {
+  if (what.rfind("no viewer is serving", 0) == 0 || what.rfind("no binding report", 0) == 0) {
     return "no viewer answered on pipe '" + channel + "' within " + number(timeout) +
            " s: start bondsim3d and open the pipe '" + channel +
            "' (Scene > Open Pipe), or run bondsim3d --serve " + channel;
