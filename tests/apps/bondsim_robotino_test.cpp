@@ -1,5 +1,7 @@
 // the flagship in the modeller: the full 50 s Robotino run from the GUI worker, with the path
 // plot of paper Fig. 23a (Yc over Xc with Yref over Xref) and the statistics at the end
+#include <QLineEdit>
+#include <QProgressBar>
 #include <QTest>
 #include <cmath>
 
