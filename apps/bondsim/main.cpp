@@ -1,5 +1,6 @@
 // bondsim: the bond-graph modeller
 #include <QApplication>
+#include <QCheckBox>
 #include <QCommandLineParser>
 #include <QEventLoop>
 #include <QScreen>
@@ -57,8 +58,11 @@ int main(int argc, char** argv) {
       "plot-xy", "with --run: an x-y plot of named outputs, e.g. Xc:Yc,Xref:Yref", "pairs");
   const QCommandLineOption showPlot("plot", "show plot tab NAME after the run", "name");
   const QCommandLineOption size("size", "window size, e.g. 1600x1000", "WxH");
-  const QCommandLineOption dialog("dialog", "open the Run dialog (--screenshot then shows it)",
-                                  "run");
+  const QCommandLineOption dialog(
+      "dialog",
+      "open the Run dialog, 'run-viewer' with the viewer box checked (--screenshot then "
+      "takes the dialog)",
+      "run|run-viewer");
   parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog});
   parser.process(app);
   std::vector<bondsim::modeller::OutputPair> pairs;
@@ -116,13 +120,15 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<bondsim::modeller::RunDialog> runDialog;
   if (parser.isSet(dialog)) {
-    if (tab == nullptr || parser.value(dialog) != "run") {
-      std::cerr << "bondsim: --dialog needs an open model and the word 'run'\n";
+    const QString which = parser.value(dialog);
+    if (tab == nullptr || (which != "run" && which != "run-viewer")) {
+      std::cerr << "bondsim: --dialog needs an open model and 'run' or 'run-viewer'\n";
       return 1;
     }
     runDialog = std::make_unique<bondsim::modeller::RunDialog>(
         tab->document()->model().run, &window,
         QString::fromStdString(tab->document()->model().name));
+    if (which == "run-viewer") runDialog->viewerBox()->setChecked(true);
     runDialog->show();
   }
   if (parser.isSet(screenshot)) {

@@ -44,6 +44,7 @@ class ModellerRobotinoTest : public QObject {
 
     // the statistics at the end
     const QString summary = window.runPanel()->summary();
+    qInfo("%s", qPrintable(summary));
     QVERIFY2(summary.startsWith("Run finished: final time 50 s, 2501 output rows"),
              qPrintable(summary));
     QVERIFY2(!summary.contains("(stopped)") && summary.contains(" steps, "), qPrintable(summary));

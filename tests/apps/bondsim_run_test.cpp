@@ -200,6 +200,49 @@ class ModellerRunTest : public QObject {
         QString::fromUtf8(bad.readAllStandardError()).contains("no component document 'Nothing'"));
   }
 
+  // the app's run options: an outputs x-y plot shown after the run, and clear errors
+  void plotOptions() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("xy.png");
+    QProcess app;
+    app.start(BONDSIM_APP,
+              {BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--build", "--run", "--plot-xy",
+               "Nope:Nada", "--plot", "outputs", "--size", "900x700", "--screenshot", png});
+    QVERIFY(app.waitForFinished(120000));
+    QCOMPARE(app.exitCode(), 0);
+    QCOMPARE(QImage(png).size(), QSize(900, 700));
+    QProcess bad;
+    bad.start(BONDSIM_APP, {BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--plot-xy", "Xc-Yc",
+                            "--screenshot", png});
+    QVERIFY(bad.waitForFinished(60000));
+    QCOMPARE(bad.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(bad.readAllStandardError())
+                .contains("--plot-xy: 'Xc-Yc' is not X:Y with two output names"));
+    QProcess noPlot;
+    noPlot.start(BONDSIM_APP, {BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--build", "--run",
+                               "--plot", "outputs x-y", "--screenshot", png});
+    QVERIFY(noPlot.waitForFinished(120000));
+    QCOMPARE(noPlot.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(noPlot.readAllStandardError()).contains("no plot 'outputs x-y'"));
+  }
+
+  // an outputs x-y pair naming an unknown output is left out, and the run panel says why
+  void unknownOutputPairIsReported() {
+    ModellerWindow window;
+    QVERIFY(window.openFile(BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm"));
+    RunChoice choice;
+    choice.run = window.currentTab()->document()->model().run;
+    choice.outputXY = {{"Nope", "Nada"}};
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 60000);
+    QVERIFY(window.plotPanel()->plot("outputs x-y") == nullptr);
+    QVERIFY(window.plotPanel()->plot("outputs") != nullptr);
+    QVERIFY2(window.runPanel()->summary().startsWith("Run finished") &&
+                 window.runPanel()->summary().endsWith(
+                     "\nx-y plot of outputs: the model has no named output 'Nope'"),
+             qPrintable(window.runPanel()->summary()));
+  }
+
   // the Run dialog shows the model's settings, refuses bad numbers and keeps FPS and the viewer
   // choice
   void runDialogSettings() {

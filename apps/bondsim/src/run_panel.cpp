@@ -80,14 +80,15 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
       },
       Qt::QueuedConnection);
   plotsReady_ = false;
+  plotProblem_.clear();
   const std::vector<DisplayInfo> displays = collectDisplays(doc);
   connect(
       worker_, &SimulationWorker::modelBuilt, this,
       [this, displays, xy = choice.outputXY] {
         const std::string problem =
             plots_->setUp(displays, worker_->channelNames(), worker_->outputNames(), xy);
-        if (!problem.empty())
-          summary_->setText(tr("Running ... (%1)").arg(QString::fromStdString(problem)));
+        plotProblem_ = QString::fromStdString(problem);
+        if (!problem.empty()) summary_->setText(tr("Running ... (%1)").arg(plotProblem_));
         plotsReady_ = true;
       },
       Qt::QueuedConnection);
@@ -101,6 +102,7 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
     summary_->setText(
         ok ? tr("Run finished: %1").arg(QString::fromStdString(worker_->statisticsText()))
            : tr("Run failed: %1").arg(QString::fromStdString(worker_->error())));
+    if (!plotProblem_.isEmpty()) summary_->setText(summary_->text() + "\n" + plotProblem_);
     timer_->stop();
     stop_->setEnabled(false);
     worker_->deleteLater();

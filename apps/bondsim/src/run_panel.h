@@ -56,6 +56,7 @@ class RunPanel : public QWidget {
   QTimer* timer_;
   SimulationWorker* worker_ = nullptr;
   bool plotsReady_ = false;
+  QString plotProblem_;  ///< why an outputs x-y pair was left out, "" when none was
 };
 
 }  // namespace bondsim::modeller
