@@ -113,7 +113,7 @@ class ModellerConnectTest : public QObject {
              qPrintable(window.runPanel()->linkState()));
 
     // the viewer saw 41 frames and a bye
-    QVERIFY(viewer.waitForFinished(30000));
+    QTRY_VERIFY_WITH_TIMEOUT(viewer.state() == QProcess::NotRunning, 30000);
     QCOMPARE(viewer.exitCode(), 0);
     const QString log = QString::fromUtf8(viewer.readAll());
     QVERIFY2(log.contains("served 41 frames"), qPrintable(log));
@@ -160,7 +160,7 @@ class ModellerConnectTest : public QObject {
              qPrintable(window.runPanel()->summary()));
     QVERIFY2(window.runPanel()->linkState().contains("closed"),
              qPrintable(window.runPanel()->linkState()));
-    QVERIFY(viewer.waitForFinished(30000));
+    QTRY_VERIFY_WITH_TIMEOUT(viewer.state() == QProcess::NotRunning, 30000);
     QCOMPARE(viewer.exitCode(), 0);
     const QString log = QString::fromUtf8(viewer.readAll());
     QVERIFY2(log.contains("closed the session after"), qPrintable(log));
