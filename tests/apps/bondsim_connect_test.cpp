@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QProcess>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -55,7 +56,8 @@ void startViewer(QProcess& viewer, const QString& name) {
 }
 
 // fills the Run dialog once it is open, then presses OK
-void fillRunDialog(const QString& pipe, int fps, bool fast, const QString& end = {}) {
+void fillRunDialog(const QString& pipe, int fps, bool fast, const QString& end = {},
+                   bool continueWithoutViewer = false) {
   QTimer::singleShot(0, [=] {
     auto* dialog = qobject_cast<RunDialog*>(QApplication::activeModalWidget());
     if (dialog == nullptr) return;
@@ -64,6 +66,7 @@ void fillRunDialog(const QString& pipe, int fps, bool fast, const QString& end =
     dialog->field("channel")->setText(pipe);
     dialog->fpsBox()->setValue(fps);
     dialog->paceBox()->setCurrentIndex(fast ? 1 : 0);
+    dialog->lossBox()->setCurrentIndex(continueWithoutViewer ? 1 : 0);
     dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
   });
 }
@@ -165,6 +168,37 @@ class ModellerConnectTest : public QObject {
     const QString log = QString::fromUtf8(viewer.readAll());
     QVERIFY2(log.contains("closed the session after"), qPrintable(log));
     QVERIFY2(!log.contains("lost") && !log.contains("died"), qPrintable(log));
+  }
+
+  // a viewer killed in mid-run: the run stops (the default) or goes on without it
+  void killedViewerStopsOrIsSurvived() {
+    for (const bool goOn : {false, true}) {
+      const QString pipe = channel(goOn ? "kill-continue" : "kill-stop");
+      QProcess viewer;
+      startViewer(viewer, pipe);
+      QVERIFY(viewer.waitForStarted());
+      ModellerWindow window;
+      window.show();
+      QVERIFY(window.openFile(circleModel(pipe)));
+      fillRunDialog(pipe, 20, false, "3", goOn);
+      window.action("run")->trigger();
+      QTRY_VERIFY_WITH_TIMEOUT(window.runPanel()->linkState().startsWith("Connected to viewer"),
+                               30000);
+      QTest::qWait(500);
+      viewer.kill();
+      QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 30000);
+      const QString summary = window.runPanel()->summary();
+      QVERIFY2(window.runPanel()->linkState().startsWith("Viewer lost: "),
+               qPrintable(window.runPanel()->linkState()));
+      if (goOn) {
+        QVERIFY2(summary.startsWith("Run finished: final time 3 s"), qPrintable(summary));
+      } else {
+        QVERIFY2(summary.startsWith("Run failed: the run stopped at t = ") &&
+                     summary.contains(" s because the viewer was lost: "),
+                 qPrintable(summary));
+        QVERIFY(window.runPanel()->progressBar()->value() < 1000);
+      }
+    }
   }
 
   // no viewer on the pipe: the run fails after the timeout with a message that says what to do
