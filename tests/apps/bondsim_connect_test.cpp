@@ -224,6 +224,27 @@ class ModellerConnectTest : public QObject {
     QCOMPARE(window.runPanel()->linkState(), "Not connected: no viewer on pipe '" + pipe + "'");
   }
 
+  // Stop while the run waits for a viewer ends it at once
+  void stopWhileConnecting() {
+    const QString pipe = channel("waiting");
+    ModellerWindow window;
+    QVERIFY(window.openFile(circleModel(pipe)));
+    RunChoice choice;
+    choice.run.endTime = 2;
+    choice.run.outputInterval = 0.05;
+    choice.connectToViewer = true;
+    choice.channel = pipe.toStdString();
+    choice.connectTimeout = 30;
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(window.runPanel()->linkState().startsWith("Connecting"), 30000);
+    window.action("stop")->trigger();
+    // well before the 30 s timeout
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 5000);
+    QCOMPARE(window.runPanel()->summary(),
+             "Run failed: stopped while waiting for a viewer on pipe '" + pipe + "'");
+    QCOMPARE(window.runPanel()->linkState(), QString("Not connected: stopped"));
+  }
+
   // the Run dialog's viewer options: kept in the settings, disabled unless connecting, and a
   // bad pipe name is refused
   void runDialogViewerOptions() {

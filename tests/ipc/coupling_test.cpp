@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -104,6 +105,35 @@ TEST(CouplingRun, NoViewerIsALinkErrorAfterTheTimeout) {
     EXPECT_EQ(std::string(e.what()), "no viewer is serving channel '" + o.channel + "': queues '" +
                                          base + ".to-viewer' and '" + base +
                                          ".to-sim' did not both appear within 300 ms");
+  }
+}
+
+TEST(CouplingRun, TheWaitForAViewerCanBeCancelledAndTimesOut) {
+  const auto model = circle();
+  const auto compiled = dae::compileModel(model);
+  coupling::CouplingOptions o;
+  o.channel = "coupling-cancel-" + std::to_string(getpid());
+  o.connectTimeout = std::chrono::milliseconds(10000);
+  int polls = 0;
+  o.cancelled = [&] { return ++polls == 3; };
+  const auto started = std::chrono::steady_clock::now();
+  try {
+    coupling::ViewerCoupling c(model, compiled, o);
+    FAIL() << "expected an error";
+  } catch (const coupling::ConnectCancelled& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "stopped while waiting for a viewer on pipe '" + o.channel + "'");
+  }
+  EXPECT_EQ(polls, 3);
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5));
+  o.cancelled = [] { return false; };
+  o.connectTimeout = std::chrono::milliseconds(300);
+  try {
+    coupling::ViewerCoupling c(model, compiled, o);
+    FAIL() << "expected an error";
+  } catch (const ipc::LinkError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "no viewer is serving channel '" + o.channel + "' after 300 ms");
   }
 }
 

@@ -96,8 +96,12 @@ void SimulationWorker::run() {
       o.onLost = [this](const std::string& why) {
         Q_EMIT linkStateChanged(tr("Viewer lost: %1").arg(QString::fromStdString(why)));
       };
+      o.cancelled = [this] { return stopRequested_.load(); };
       try {
         link = std::make_unique<coupling::ViewerCoupling>(model_, *build.compiled, o);
+      } catch (const coupling::ConnectCancelled&) {
+        Q_EMIT linkStateChanged(tr("Not connected: stopped"));
+        throw;
       } catch (const ipc::BindingRefused& e) {
         Q_EMIT linkStateChanged(tr("Not connected: the viewer refused the model"));
         throw std::runtime_error(std::string("the viewer refused the model: ") + e.what());

@@ -1,10 +1,47 @@
 #include "bondsim/coupling/viewer_coupling.h"
 
+#include <algorithm>
+#include <chrono>
+#include <string>
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/dae/model_dae.h"
+
+#include "bondsim/ipc/channel.h"
+#include "bondsim/ipc/channel_error.h"
 #include "bondsim/ipc/channel_name.h"
+#include "bondsim/ipc/link_error.h"
 
 namespace bondsim::coupling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// waits until a viewer serves `channel`, polling `cancelled`; returns the time left of `timeout`
+std::chrono::milliseconds awaitViewer(const std::string& channel, std::chrono::milliseconds timeout,
+                                      const std::function<bool()>& cancelled) {
+  using std::chrono::milliseconds;
+  const auto deadline = Clock::now() + timeout;
+  while (true) {
+    if (cancelled()) throw ConnectCancelled(channel);
+    const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now());
+    try {
+      // the viewer's queues exist: it serves the channel (the probe sends nothing)
+      ipc::Channel::openClient(channel, std::clamp(left, milliseconds(0), milliseconds(200)));
+      return std::max(left, milliseconds(1));
+    } catch (const ipc::ChannelError&) {
+      if (Clock::now() >= deadline) {
+        throw ipc::LinkError("no viewer is serving channel '" + channel + "' after " +
+                             std::to_string(timeout.count()) + " ms");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ConnectCancelled::ConnectCancelled(const std::string& channel)
+    : std::runtime_error("stopped while waiting for a viewer on pipe '" + channel + "'") {}
 
 ViewerCoupling::ViewerCoupling(const bondgraph::Model& model, const dae::CompiledModel& compiled,
                                const CouplingOptions& options)
@@ -12,8 +49,10 @@ ViewerCoupling::ViewerCoupling(const bondgraph::Model& model, const dae::Compile
       channel_(options.channel.empty() ? ipc::defaultChannelName() : options.channel),
       pacing_(options.pacing) {
   ipc::validateFps(pacing_.fps);
+  auto timeout = options.connectTimeout;
+  if (options.cancelled) timeout = awaitViewer(channel_, timeout, options.cancelled);
   link_ = std::make_unique<ipc::SimulatorLink>(
-      ipc::SimulatorLink::connect(channel_, binding_.hello, options.connectTimeout));
+      ipc::SimulatorLink::connect(channel_, binding_.hello, timeout));
   if (options.onLost) link_->setLostHandler(options.onLost);
   pacer_ = std::make_unique<ipc::FramePacer>(*link_, pacing_);
 }

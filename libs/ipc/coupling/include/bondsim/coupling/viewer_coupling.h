@@ -3,6 +3,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,16 @@ struct CouplingOptions {
   ipc::PacingOptions pacing;                        ///< frame rate, realtime or fast, on loss
   std::chrono::milliseconds connectTimeout{10000};  ///< wait this long for a viewer's answer
   std::function<void(const std::string&)> onLost;   ///< called once with the reason, or empty
+  /// Polled (every 0.2 s) while no viewer serves the channel yet; true ends the wait with
+  /// ConnectCancelled. Empty: one wait of connectTimeout.
+  std::function<bool()> cancelled;
+};
+
+/// The wait for a viewer was cancelled (CouplingOptions::cancelled returned true).
+class ConnectCancelled : public std::runtime_error {
+ public:
+  /// "stopped while waiting for a viewer on pipe '<channel>'"
+  explicit ConnectCancelled(const std::string& channel);
 };
 
 /// One run of a compiled model driving a viewer: binds the model's top-level ipc block, connects
@@ -35,7 +46,8 @@ class ViewerCoupling {
  public:
   /// Binds and connects. Throws std::runtime_error naming the ipc block when its properties do
   /// not fit, ipc::BindingRefused when the viewer refuses the names, ipc::LinkError when no
-  /// viewer answers within the timeout (and std::invalid_argument for a bad frame rate).
+  /// viewer answers within the timeout, ConnectCancelled when cancelled while waiting (and
+  /// std::invalid_argument for a bad frame rate).
   ViewerCoupling(const bondgraph::Model& model, const dae::CompiledModel& compiled,
                  const CouplingOptions& options);
   /// Says bye if the link is still open.
