@@ -23,7 +23,8 @@ add_library(bondsim_modeller_app STATIC
   src/plot_panel.cpp
   src/run_dialog.cpp
   src/run_panel.cpp
-  src/simulation_worker.cpp)
+  src/simulation_worker.cpp
+  src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::dae
   bondsim::expr bondsim::coupling bondsim::ui)

@@ -1,6 +1,5 @@
 #include "simulation_worker.h"
 
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 
@@ -10,36 +9,9 @@
 #include "bondsim/ipc/link_error.h"
 #include "edit_command.h"
 #include "model_build.h"
+#include "viewer_messages.h"
 
 namespace bondsim::modeller {
-
-namespace {
-
-// shortest locale-independent text of a number
-std::string number(double v) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
-}
-
-// "Connected to viewer 'X' at 20 FPS, fast pacing"
-QString connectedText(const coupling::ViewerCoupling& c, const coupling::CouplingOptions& o) {
-  return QObject::tr("Connected to viewer '%1' at %2 FPS, %3 pacing")
-      .arg(QString::fromStdString(c.channel()), QString::fromStdString(number(o.pacing.fps)),
-           QString::fromLatin1(ipc::toString(o.pacing.mode).data()));
-}
-
-// why a connection failed, in words a user can act on
-std::string connectError(const ipc::LinkError& e, const std::string& channel, double timeout) {
-  const std::string what = e.what();
-  if (what.rfind("no viewer is serving", 0) == 0 || what.rfind("no binding report", 0) == 0) {
-    return "no viewer answered on pipe '" + channel + "' within " + number(timeout) +
-           " s: start bondsim3d and open the pipe '" + channel +
-           "' (Scene > Open Pipe), or run bondsim3d --serve " + channel;
-  }
-  return "cannot connect to the viewer on pipe '" + channel + "': " + what;
-}
-
-}  // namespace
 
 SimulationWorker::SimulationWorker(const bondgraph::Model& model, dae::SolverOptions options,
                                    std::optional<coupling::CouplingOptions> viewer, QObject* parent)
@@ -109,9 +81,9 @@ void SimulationWorker::run() {
         Q_EMIT linkStateChanged(
             tr("Not connected: no viewer on pipe '%1'").arg(QString::fromStdString(channel)));
         throw std::runtime_error(
-            connectError(e, channel, std::chrono::duration<double>(o.connectTimeout).count()));
+            connectFailure(e, channel, std::chrono::duration<double>(o.connectTimeout).count()));
       }
-      Q_EMIT linkStateChanged(connectedText(*link, o));
+      Q_EMIT linkStateChanged(connectedMessage(*link, o));
       solver.outputInterval = link->solverInterval(options_.outputInterval);
     }
     const double h = options_.outputInterval;
@@ -144,7 +116,7 @@ void SimulationWorker::run() {
     if (error_.empty() && viewerStats_->viewerLost &&
         viewer_->pacing.onViewerLost == ipc::ViewerLossPolicy::Stop &&
         result_.run.finalTime < options_.endTime) {
-      error_ = "the run stopped at t = " + number(result_.run.finalTime) +
+      error_ = "the run stopped at t = " + shortNumber(result_.run.finalTime) +
                " s because the viewer was lost: " + viewerStats_->lostReason;
     }
   }

@@ -52,7 +52,9 @@ class ViewerCoupling {
                  const CouplingOptions& options);
   /// Says bye if the link is still open.
   ~ViewerCoupling();
+  /// Not copyable: it owns the link.
   ViewerCoupling(const ViewerCoupling&) = delete;
+  /// Not copyable: it owns the link.
   ViewerCoupling& operator=(const ViewerCoupling&) = delete;
 
   /// The output interval the solver must use for output interval `h` (s): both grids in one.
