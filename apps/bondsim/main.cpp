@@ -63,8 +63,23 @@ int main(int argc, char** argv) {
       "open the Run dialog, 'run-viewer' with the viewer box checked (--screenshot then "
       "takes the dialog)",
       "run|run-viewer");
-  parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog});
+  const QCommandLineOption connectTo("connect", "with --run: drive the bondsim3d viewer on PIPE",
+                                     "pipe");
+  const QCommandLineOption fps("fps", "with --connect: frames per simulated second (20)", "n",
+                               "20");
+  const QCommandLineOption pace("pace", "with --connect: realtime (default) or fast", "mode",
+                                "realtime");
+  parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog,
+                     connectTo, fps, pace});
   parser.process(app);
+  if (parser.value(pace) != "realtime" && parser.value(pace) != "fast") {
+    std::cerr << "bondsim: --pace expects realtime or fast\n";
+    return 1;
+  }
+  if (parser.value(fps).toInt() < 1 || parser.value(fps).toInt() > 120) {
+    std::cerr << "bondsim: --fps expects a whole number from 1 to 120\n";
+    return 1;
+  }
   std::vector<bondsim::modeller::OutputPair> pairs;
   if (parser.isSet(plotXY)) {
     std::string error;
@@ -103,6 +118,11 @@ int main(int argc, char** argv) {
     bondsim::modeller::RunChoice choice;
     choice.run = tab->document()->model().run;
     choice.outputXY = pairs;
+    choice.connectToViewer = parser.isSet(connectTo);
+    choice.channel = parser.value(connectTo).toStdString();
+    choice.framesPerSecond = parser.value(fps).toInt();
+    choice.pace = parser.value(pace) == "fast" ? bondsim::ipc::PacingMode::Fast
+                                               : bondsim::ipc::PacingMode::Realtime;
     window.run(choice);
     waitFor([&] { return !window.runPanel()->isRunning(); }, 600000);
     if (!window.runPanel()->summary().startsWith("Run finished"))

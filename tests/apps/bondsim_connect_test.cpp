@@ -20,6 +20,8 @@
 #include <cmath>
 
 #include "bondsim/ui/plot_widget.h"
+#include "document_tab.h"
+#include "model_document.h"
 #include "modeller_window.h"
 #include "plot_panel.h"
 #include "run_dialog.h"
@@ -139,6 +141,33 @@ class ModellerConnectTest : public QObject {
       QVERIFY2(std::abs(back[2].y[k] - sent[0].x[k - 1]) < 1e-12, qPrintable(QString::number(k)));
     }
     QVERIFY(std::abs(sent[0].y[40] - std::cos(2.0)) < 1e-6);
+  }
+
+  // frames finer than the output interval: the solver runs on both grids, the plots and the row
+  // count keep the output grid
+  void framesFinerThanTheOutputGrid() {
+    const QString pipe = channel("fine");
+    QProcess viewer;
+    startViewer(viewer, pipe);
+    QVERIFY(viewer.waitForStarted());
+    ModellerWindow window;
+    QVERIFY(window.openFile(circleModel(pipe)));
+    RunChoice choice;
+    choice.run = window.currentTab()->document()->model().run;
+    choice.run.outputInterval = 0.1;
+    choice.connectToViewer = true;
+    choice.channel = pipe.toStdString();
+    choice.framesPerSecond = 20;
+    choice.pace = bondsim::ipc::PacingMode::Fast;
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 60000);
+    const QString summary = window.runPanel()->summary();
+    QVERIFY2(summary.startsWith("Run finished: final time 2 s, 21 output rows"),
+             qPrintable(summary));
+    QVERIFY2(summary.contains("viewer: 41 frames sent, 41 replies"), qPrintable(summary));
+    QCOMPARE(window.plotPanel()->plot("Back")->data().series[0].x.size(), std::size_t(21));
+    QTRY_VERIFY_WITH_TIMEOUT(viewer.state() == QProcess::NotRunning, 30000);
+    QCOMPARE(viewer.exitCode(), 0);
   }
 
   // Stop in mid-run (realtime pacing) closes the link with a bye: the viewer ends its session

@@ -224,6 +224,13 @@ class ModellerRunTest : public QObject {
     QVERIFY(noPlot.waitForFinished(120000));
     QCOMPARE(noPlot.exitCode(), 1);
     QVERIFY(QString::fromUtf8(noPlot.readAllStandardError()).contains("no plot 'outputs x-y'"));
+    QProcess badPace;
+    badPace.start(BONDSIM_APP, {BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--run", "--connect",
+                                "lab", "--pace", "slow"});
+    QVERIFY(badPace.waitForFinished(60000));
+    QCOMPARE(badPace.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(badPace.readAllStandardError())
+                .contains("--pace expects realtime or fast"));
   }
 
   // an outputs x-y pair naming an unknown output is left out, and the run panel says why

@@ -40,6 +40,7 @@ std::vector<std::string> SimulationWorker::outputNames() const {
 bool SimulationWorker::push(const dae::OutputRow& row) {
   std::lock_guard lock(mutex_);
   rows_.push_back(row);
+  ++outputRows_;
   return !stopRequested_.load();
 }
 
@@ -129,7 +130,7 @@ std::string SimulationWorker::statisticsText() const {
                 "final time %.6g s%s, %ld output rows, %ld events\n"
                 "%ld steps, %ld residual evaluations, %ld Jacobians, %ld Newton iterations\n"
                 "%ld error test failures, %ld convergence failures, wall time %.3f s",
-                result_.run.finalTime, result_.run.stoppedEarly ? " (stopped)" : "", result_.rows,
+                result_.run.finalTime, result_.run.stoppedEarly ? " (stopped)" : "", outputRows_,
                 result_.events, s.steps, s.residualEvaluations, s.jacobianEvaluations,
                 s.nonlinearIterations, s.errorTestFailures, s.nonlinearConvergenceFailures,
                 s.wallTimeSeconds);

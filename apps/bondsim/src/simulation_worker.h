@@ -70,6 +70,7 @@ class SimulationWorker : public QThread {
   std::atomic<bool> built_{false};
   mutable std::mutex mutex_;
   std::vector<dae::OutputRow> rows_;
+  long outputRows_ = 0;  ///< rows on the output grid (a connected run's solver grid is finer)
   std::vector<std::string> channels_, outputs_;
   dae::SimulationResult result_;
   std::string error_;
