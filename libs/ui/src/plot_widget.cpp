@@ -76,21 +76,18 @@ void PlotWidget::appendPoint(int series, double x, double y) {
 }
 
 void PlotWidget::refresh() {
-  // push only the new points of each curve; long curves are thinned to about kMaxShown points
+  // each curve is replaced as a whole: QLineSeries::append of a list redraws once per point in
+  // Qt 6.4, which made long runs quadratic; long curves are thinned to about kMaxShown points
   constexpr std::size_t kMaxShown = 4000;
   for (std::size_t i = 0; i < series_.size(); ++i) {
     const PlotSeries& s = data_.series[i];
-    if (s.x.size() > kMaxShown) {
-      const std::size_t stride = s.x.size() / kMaxShown + 1;
-      QList<QPointF> points;
-      for (std::size_t k = 0; k < s.x.size(); k += stride) points.append(QPointF(s.x[k], s.y[k]));
-      points.append(QPointF(s.x.back(), s.y.back()));
-      series_[i]->replace(points);
-    } else {
-      QList<QPointF> points;
-      for (std::size_t k = shown_[i]; k < s.x.size(); ++k) points.append(QPointF(s.x[k], s.y[k]));
-      if (!points.isEmpty()) series_[i]->append(points);
-    }
+    if (s.x.size() == shown_[i]) continue;
+    const std::size_t stride = s.x.size() > kMaxShown ? s.x.size() / kMaxShown + 1 : 1;
+    QList<QPointF> points;
+    points.reserve(static_cast<qsizetype>(s.x.size() / stride + 2));
+    for (std::size_t k = 0; k < s.x.size(); k += stride) points.append(QPointF(s.x[k], s.y[k]));
+    if (stride > 1) points.append(QPointF(s.x.back(), s.y.back()));
+    series_[i]->replace(points);
     shown_[i] = s.x.size();
   }
   rescale();
