@@ -21,6 +21,8 @@ struct Malformed {
 };
 
 const Malformed kCases[] = {
+    {"malformed_error_control.bgm", 8, "<property name=\"error-control\">",
+     "property 'error-control' is 'maybe': write on or off"},
     {"malformed_bad_kind.bgm", 5, "<component name=\"R1\">", "unknown kind 'Q'"},
     {"malformed_bad_number.bgm", 4, "<component name=\"U\">", "attribute 'x': bad number '1,5'"},
     {"malformed_bond_for_signals.bgm", 6, "<bond from=\"A.y\" to=\"G.u\">",

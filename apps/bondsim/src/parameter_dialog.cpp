@@ -45,7 +45,7 @@ ParameterDialog::ParameterDialog(const bondgraph::Component& c, QWidget* parent)
     auto* edit = new QLineEdit(value != nullptr ? QString::fromStdString(*value) : QString());
     edit->setObjectName(QString::fromStdString("property_" + n));
     form->addRow(QString::fromStdString(n), edit);
-    properties_.push_back({QString::fromStdString(n), edit, n != "title" && n != "signs"});
+    properties_.push_back({QString::fromStdString(n), edit, !bondgraph::isTextProperty(n)});
     connect(edit, &QLineEdit::textChanged, this, &ParameterDialog::validate);
   }
   if (!names.empty())

@@ -39,11 +39,6 @@ std::vector<std::string> allowedProperties(const Component& c) {
   return names;
 }
 
-// plain-text properties that are not expressions
-bool isTextProperty(const std::string& name) {
-  return name == "signs" || name == "title" || name == "joints" || name == "probes";
-}
-
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
@@ -108,6 +103,9 @@ void readProperties(const XmlSource& source, const std::vector<pugi::xml_node>& 
     }
     if (property.name == "signs") {
       checkSigns(source, node, c, property.value);
+    } else if (property.name == "error-control") {
+      if (property.value != "on" && property.value != "off")
+        source.fail(node, "property 'error-control' is '" + property.value + "': write on or off");
     } else if (!isTextProperty(property.name)) {
       checkExpression(source, node, property.value);
     }

@@ -12,7 +12,8 @@ std::optional<std::string> connectionError(const PortRef& from, const PortRef& t
            toString(b.kind) + " port '" + to.label() + "': bonds join power ports only";
   }
   // a signal line runs from an output to an input
-  if (a.kind != PortKind::Power && !(a.kind == PortKind::SignalOut && b.kind == PortKind::SignalIn)) {
+  if (a.kind != PortKind::Power &&
+      !(a.kind == PortKind::SignalOut && b.kind == PortKind::SignalIn)) {
     return "cannot connect " + std::string(toString(a.kind)) + " port '" + from.label() + "' to " +
            toString(b.kind) + " port '" + to.label() +
            "': a signal line runs from an output to an input";

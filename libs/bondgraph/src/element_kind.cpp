@@ -30,9 +30,15 @@ constexpr std::array<std::pair<ElementKind, std::string_view>, 20> kNames{{
     {ElementKind::Word, "word"},
 }};
 
-PortSpec power(const char* name, PowerDirection d) { return {name, PortKind::Power, d, 1}; }
-PortSpec input(const char* name) { return {name, PortKind::SignalIn, PowerDirection::In, 1}; }
-PortSpec output(const char* name) { return {name, PortKind::SignalOut, PowerDirection::Out, 1}; }
+PortSpec power(const char* name, PowerDirection d) {
+  return {name, PortKind::Power, d, 1};
+}
+PortSpec input(const char* name) {
+  return {name, PortKind::SignalIn, PowerDirection::In, 1};
+}
+PortSpec output(const char* name) {
+  return {name, PortKind::SignalOut, PowerDirection::Out, 1};
+}
 
 }  // namespace
 
@@ -57,9 +63,13 @@ bool isBondGraphElement(ElementKind kind) {
          kind == ElementKind::OneJunction;
 }
 
-bool isSignalBlock(ElementKind kind) { return !isBondGraphElement(kind) && kind != ElementKind::Word; }
+bool isSignalBlock(ElementKind kind) {
+  return !isBondGraphElement(kind) && kind != ElementKind::Word;
+}
 
-bool hasDeclaredPorts(ElementKind kind) { return fixedPorts(kind).empty(); }
+bool hasDeclaredPorts(ElementKind kind) {
+  return fixedPorts(kind).empty();
+}
 
 std::vector<PortSpec> fixedPorts(ElementKind kind) {
   switch (kind) {
@@ -82,6 +92,11 @@ std::vector<PortSpec> fixedPorts(ElementKind kind) {
     default:
       return {};
   }
+}
+
+bool isTextProperty(std::string_view name) {
+  return name == "signs" || name == "title" || name == "joints" || name == "probes" ||
+         name == "error-control";
 }
 
 std::vector<std::string> propertyNames(ElementKind kind) {

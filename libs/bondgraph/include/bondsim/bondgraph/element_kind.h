@@ -12,15 +12,15 @@ namespace bondsim::bondgraph {
 /// Every kind of component a document can hold.
 enum class ElementKind {
   // elementary bond-graph components
-  SE,              ///< effort source: e = `e`(t, params, inputs)
-  SF,              ///< flow source: f = `f`(t, params, inputs)
-  C,               ///< capacitor: q' = f, e = `e`(q); state q, initial `q0`
-  I,               ///< inertia: p' = e, f = `f`(p); state p, initial `p0`
-  R,               ///< resistor: e = `e`(f), or f = `f`(e) when that property is given instead
-  TF,              ///< transformer, ports 1 -> 2: e1 = m e2, f2 = m f1, m = `m`
-  GY,              ///< gyrator, ports 1 -> 2: e1 = r f2, e2 = r f1, r = `r`
-  ZeroJunction,    ///< 0: common effort, signed flows sum to zero
-  OneJunction,     ///< 1: common flow, signed efforts sum to zero
+  SE,            ///< effort source: e = `e`(t, params, inputs)
+  SF,            ///< flow source: f = `f`(t, params, inputs)
+  C,             ///< capacitor: q' = f, e = `e`(q); state q, initial `q0`
+  I,             ///< inertia: p' = e, f = `f`(p); state p, initial `p0`
+  R,             ///< resistor: e = `e`(f), or f = `f`(e) when that property is given instead
+  TF,            ///< transformer, ports 1 -> 2: e1 = m e2, f2 = m f1, m = `m`
+  GY,            ///< gyrator, ports 1 -> 2: e1 = r f2, e2 = r f1, r = `r`
+  ZeroJunction,  ///< 0: common effort, signed flows sum to zero
+  OneJunction,   ///< 1: common flow, signed efforts sum to zero
   // signal blocks
   Input,           ///< y = `y`(t, params)
   Function,        ///< y = `y`(inputs, t, params)
@@ -34,7 +34,7 @@ enum class ElementKind {
   Ipc,             ///< pipe block: inputs go to the viewer as joint values (`joints`: their
                    ///< scene paths), outputs hold the viewer's probe replies (`probes`)
   // hierarchy
-  Word,            ///< word model: named ports over a document of its own
+  Word,  ///< word model: named ports over a document of its own
 };
 
 /// The file-format name of a kind: "SE", "SF", "C", "I", "R", "TF", "GY", "0", "1",
@@ -57,5 +57,9 @@ std::vector<PortSpec> fixedPorts(ElementKind kind);
 /// The property names a kind understands (e.g. C: "e", "q0"); the first is the
 /// main relation.
 std::vector<std::string> propertyNames(ElementKind kind);
+
+/// True for the properties that hold plain text, not an expression: `signs`, `title`,
+/// `joints`, `probes` and the integrator's `error-control` (`on` or `off`).
+bool isTextProperty(std::string_view name);
 
 }  // namespace bondsim::bondgraph
