@@ -14,6 +14,8 @@ bondsim_add_library(render
     src/video_file_sync.cpp
     src/video_font.cpp
     src/video_overlay.cpp
+    src/probe_trace.cpp
+    src/scene_recorder.cpp
   PUBLIC_DEPS ${VTK_LIBRARIES}
   PRIVATE_DEPS bondsim::scene PkgConfig::FFMPEG Threads::Threads)
 vtk_module_autoinit(TARGETS bondsim_render MODULES ${VTK_LIBRARIES})

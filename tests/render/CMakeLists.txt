@@ -19,7 +19,7 @@ bondsim_target_defaults(video_record_helper)
 
 bondsim_add_gtest(render_video_test
   SOURCES video_writer_test.cpp video_writer_errors_test.cpp video_overlay_test.cpp
-    video_crash_test.cpp
+    video_crash_test.cpp video_flush_test.cpp
   LIBS bondsim_video_probe
   LABELS unit)
 target_compile_definitions(render_video_test PRIVATE
@@ -29,6 +29,12 @@ add_dependencies(render_video_test video_record_helper)
 bondsim_add_gui_gtest(render_video_scene_test
   SOURCES video_render_test.cpp
   LIBS bondsim_video_probe
+  LABELS render)
+
+# the recording side of the viewer: probe trace and scene recorder, rendered under a display
+bondsim_add_gui_gtest(render_recorder_test
+  SOURCES probe_trace_test.cpp scene_recorder_test.cpp
+  LIBS bondsim_video_probe bondsim::scene
   LABELS render)
 
 # render baselines: the viewer renders headless, compare_images checks against tests/baselines/

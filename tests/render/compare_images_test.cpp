@@ -15,7 +15,9 @@ const std::filesystem::path kOut =
     std::filesystem::path(BONDSIM_BINARY_DIR) / "test-output" / "compare_images";
 
 // each test writes its own files: ctest runs them in parallel
-std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+std::string testName() {
+  return ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 // a 100x100 grey image with `changed` pixels of row 0 brightened by `delta`
 std::string image(const std::string& name, int changed, int delta) {

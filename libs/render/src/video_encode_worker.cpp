@@ -21,6 +21,12 @@ void VideoEncodeWorker::push(RgbImage frame) {
   changed_.notify_all();
 }
 
+void VideoEncodeWorker::drain() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return error_ || queue_.empty(); });
+  if (error_) std::rethrow_exception(error_);
+}
+
 void VideoEncodeWorker::finish() {
   stop();
   if (error_) std::rethrow_exception(error_);

@@ -27,6 +27,8 @@ class VideoEncodeWorker {
 
   /// Queues one frame, waiting while the queue is full; rethrows a worker error.
   void push(RgbImage frame);
+  /// Waits until every queued frame is encoded; the thread keeps running. Rethrows a worker error.
+  void drain();
   /// Waits until every queued frame is encoded and stops the thread; rethrows a worker error.
   void finish();
 

@@ -133,6 +133,7 @@ VideoEncoder::VideoEncoder(const VideoEncoderConfig& config) : state_(std::make_
   if ((s.format->oformat->flags & AVFMT_GLOBALHEADER) != 0) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codecOptions = nullptr;
   av_dict_set(&codecOptions, "preset", settings.preset.c_str(), 0);
+  if (settings.zeroLatency) av_dict_set(&codecOptions, "tune", "zerolatency", 0);
   if (settings.bitrate > 0) {
     c->bit_rate = settings.bitrate;
   } else {
@@ -192,6 +193,14 @@ void VideoEncoder::encode(const RgbImage& image) {
   s.frame->pts = s.frames;
   s.send(s.frame);
   ++s.frames;
+}
+
+void VideoEncoder::flushFragment() {
+  State& s = *state_;
+  // a null packet asks the fragmenting muxer to write out the fragment it holds
+  s.check(av_write_frame(s.format, nullptr), "cannot write a video fragment");
+  avio_flush(s.format->pb);
+  s.check(s.format->pb->error, "cannot flush the file");
 }
 
 void VideoEncoder::finish() {

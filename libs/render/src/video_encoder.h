@@ -34,6 +34,9 @@ class VideoEncoder {
   /// Converts one frame (config width x height) to yuv420p, encodes it with pts =
   /// its index and writes the packets that come out; throws std::runtime_error.
   void encode(const RgbImage& frame);
+  /// Ends the current fragment of a fragmented file and flushes it to disk; throws
+  /// std::runtime_error.
+  void flushFragment();
   /// Drains the encoder, writes the trailer and closes the file; throws std::runtime_error.
   void finish();
   /// Frames encoded so far.

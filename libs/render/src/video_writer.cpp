@@ -20,6 +20,7 @@ struct VideoWriter::Impl {
   int width = 0;         // px
   int height = 0;        // px
   int fps = 0;
+  bool fragmented = false;
   std::int64_t frames = 0;
   std::unique_ptr<VideoEncoder> encoder;
   std::unique_ptr<VideoEncodeWorker> worker;
@@ -32,6 +33,7 @@ struct VideoWriter::Impl {
     file.clear();
     writingFile.clear();
     width = height = fps = 0;
+    fragmented = false;
   }
 
   void close() {
@@ -122,6 +124,7 @@ void VideoWriter::open(const fs::path& file, int width, int height, int fps,
   impl_->width = width;
   impl_->height = height;
   impl_->fps = fps;
+  impl_->fragmented = settings.fragmented;
   impl_->frames = 0;
 }
 
@@ -146,6 +149,18 @@ void VideoWriter::addFrame(RgbImage&& frame) {
     s.encoder->encode(frame);
   }
   ++s.frames;
+}
+
+void VideoWriter::flush() {
+  if (!impl_ || !impl_->isOpen()) return;
+  Impl& s = *impl_;
+  if (!s.fragmented) {
+    throw std::logic_error("VideoWriter::flush: " + s.file.string() +
+                           " is not fragmented; only close() completes it");
+  }
+  // the worker is idle once drained, so the encoder is ours to use here
+  if (s.worker) s.worker->drain();
+  s.encoder->flushFragment();
 }
 
 void VideoWriter::close() {

@@ -16,6 +16,8 @@ struct VideoSettings {
   std::int64_t bitrate = 0;         ///< average bit rate in bit/s; > 0 replaces the CRF
   int keyframeInterval = 0;         ///< frames between keyframes; 0 means one per second (fps)
   bool fragmented = false;  ///< fragmented MP4 (frag_keyframe+empty_moov): readable after a SIGKILL
+  bool zeroLatency = false;  ///< libx264 tune "zerolatency": no B-frames or look-ahead, so each
+                             ///< frame leaves the encoder at once and flush() puts all in the file
   int queueFrames =
       4;  ///< > 0: encode on a worker thread, at most this many frames queued; 0: inline
 };
@@ -48,6 +50,12 @@ class VideoWriter {
   void addFrame(const RgbImage& frame);
   /// Appends one frame, taking over its pixels (saves a copy with a worker thread).
   void addFrame(RgbImage&& frame);
+  /// Fragmented files only: waits for the queued frames, ends the current fragment and flushes
+  /// the file, so that the file on disk plays every frame the encoder has given out (with
+  /// zeroLatency: every frame added). The file stays open for more frames. Does nothing when no
+  /// file is open; throws std::logic_error for a non-fragmented file, std::runtime_error on an
+  /// encoder or file error.
+  void flush();
   /// Flushes the encoder, writes the index and closes the file; does nothing when
   /// no file is open. Throws std::runtime_error on failure (the writer is closed anyway).
   void close();
