@@ -10,6 +10,9 @@ add_library(bondsim3d_app STATIC
   src/live_scene.cpp
   src/main_window.cpp
   src/main_window_files.cpp
+  src/main_window_video.cpp
+  src/video_dialog.cpp
+  src/video_recording.cpp
   src/probes_dock.cpp
   src/sample_scene.cpp
   src/serve_session.cpp

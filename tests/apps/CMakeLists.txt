@@ -95,3 +95,14 @@ bondsim_add_qtest(bondsim_plot_widget_test
   LABELS e2e)
 target_compile_definitions(bondsim_run_test PRIVATE BONDSIM_APP="$<TARGET_FILE:bondsim>")
 add_dependencies(bondsim_run_test bondsim)
+
+# the viewer's File > Start Video / End Video with a real simulator, checked with ffprobe
+bondsim_add_qtest(bondsim3d_video_record_test
+  SOURCES bondsim3d_video_record_test.cpp
+  LIBS bondsim3d_app bondsim_video_probe
+  LABELS e2e render)
+target_include_directories(bondsim3d_video_record_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim3d_video_record_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_video_record_test bondsim-cli bondsim3d)

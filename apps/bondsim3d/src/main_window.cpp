@@ -65,9 +65,14 @@ MainWindow::MainWindow(QWidget* parent)
                                  tr("%1 has unsaved changes. Save them?").arg(title),
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   };
-  createMenus();
   pipe_ = new PipeController(this);
+  recording_ = new VideoRecording(pipe_, this);
+  createMenus();
   pipeLabel_ = new QLabel(pipe_->statusText());
+  recLabel_ = new QLabel;
+  recLabel_->setObjectName("recordingLabel");
+  recLabel_->hide();
+  statusBar()->addPermanentWidget(recLabel_);
   statusBar()->addPermanentWidget(pipeLabel_);
   connect(pipe_, &PipeController::statusChanged, pipeLabel_, &QLabel::setText);
   statusBar()->showMessage(tr("Ready"));
@@ -75,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+  recording_->stop();  // the file is finished while the views still exist
   // the mdi area announces activations while it is torn down
   disconnect(mdi_, nullptr, this, nullptr);
   joints_->setDocument(nullptr);
@@ -120,6 +126,8 @@ void MainWindow::createMenus() {
   view->addSeparator();
   view->addAction(joints_->toggleViewAction());
   view->addAction(probes_->toggleViewAction());
+  view->addSeparator();
+  createTraceActions(view);
   view->addSeparator();
   view->addAction(tr("&Tile Windows"), mdi_, &QMdiArea::tileSubWindows);
   view->addAction(tr("&Cascade Windows"), mdi_, &QMdiArea::cascadeSubWindows);
@@ -178,6 +186,7 @@ SceneDocument* MainWindow::addDocument(std::unique_ptr<SceneDocument> document, 
   }
   SceneDocument* model = doc->document.get();
   SceneView* view = doc->view;
+  view->setTraceVisible(showTrace_->isChecked());
   connect(model, &SceneDocument::treeChanged, this, [this, model] {
     if (model == activeDocument()) refreshTree();
   });
@@ -302,6 +311,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
       joints_->setDocument(nullptr);
       probes_->setDocument(nullptr);
     }
+    if (recording_->document() == d->document.get()) recording_->stop();
     window->removeEventFilter(this);
     mdi_->removeSubWindow(window);
     window->deleteLater();
@@ -322,6 +332,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
       return;
     }
   }
+  recording_->stop();  // closing the window finishes the video
   event->accept();
 }
 

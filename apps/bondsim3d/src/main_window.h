@@ -4,13 +4,16 @@
 #include <QMessageBox>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "scene_document.h"
+#include "video_recording.h"
 
 class QMdiArea;
 class QMdiSubWindow;
 class QLabel;
+class QAction;
 class QMenu;
 class QPlainTextEdit;
 class QTabWidget;
@@ -53,6 +56,26 @@ class MainWindow : public QMainWindow {
   SceneDocument* activeDocument() const;
   /// The pipe to a simulator (Scene > Open Pipe / Close Pipe).
   PipeController* pipe() const { return pipe_; }
+  /// The video recording (File > Start Video / End Video).
+  VideoRecording* videoRecording() const { return recording_; }
+  /// File > Start Video...: enabled while not recording
+  QAction* startVideoAction() const { return startVideo_; }
+  /// File > End Video: enabled only while recording
+  QAction* endVideoAction() const { return endVideo_; }
+  /// the status bar's red "● REC" indicator with the frame count; hidden when not recording
+  QLabel* recordingLabel() const { return recLabel_; }
+  /// View > Show Probe Trace (checkable): the live views draw the traced probe's path
+  QAction* showTraceAction() const { return showTrace_; }
+  /// what Start Video offers: the active view's size, the pipe's frame rate (else 20), the
+  /// view's traced probe
+  RecordingRequest defaultVideoRequest() const;
+  /// replaces the Start Video dialog (given the defaults and the probe paths; nullopt cancels),
+  /// e.g. in tests
+  void setVideoQuestion(
+      std::function<std::optional<RecordingRequest>(const RecordingRequest&, const QStringList&)>
+          ask) {
+    askVideo_ = std::move(ask);
+  }
   /// the 3D view of the active document, or nullptr
   SceneView* activeView() const;
   /// the number of open documents
@@ -87,6 +110,20 @@ class MainWindow : public QMainWindow {
  private:
   PipeController* pipe_ = nullptr;
   QLabel* pipeLabel_ = nullptr;
+  VideoRecording* recording_ = nullptr;
+  QLabel* recLabel_ = nullptr;
+  QAction* startVideo_ = nullptr;
+  QAction* endVideo_ = nullptr;
+  QAction* showTrace_ = nullptr;
+  QMenu* traceMenu_ = nullptr;
+  std::function<std::optional<RecordingRequest>(const RecordingRequest&, const QStringList&)>
+      askVideo_;
+  void createVideoActions(QMenu* file);
+  void createTraceActions(QMenu* view);
+  void fillTraceMenu();
+  void startVideoWithDialog();
+  void showRecordingState();
+  SceneView* viewOf(const SceneDocument* document) const;
   // one open document and its 3D window
   struct OpenDocument {
     std::unique_ptr<SceneDocument> document;

@@ -37,6 +37,8 @@ void MainWindow::createFileMenu() {
       ->setShortcut(QKeySequence::SaveAs);
   file->addAction(tr("&Close"), this, &MainWindow::closeActive)->setShortcut(QKeySequence::Close);
   file->addSeparator();
+  createVideoActions(file);
+  file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 }
 

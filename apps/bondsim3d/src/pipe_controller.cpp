@@ -1,5 +1,6 @@
 #include "pipe_controller.h"
 
+#include <cmath>
 #include <map>
 
 #include "bondsim/ipc/binding.h"
@@ -45,7 +46,13 @@ bool PipeController::open(const QString& name, QString* error) {
     for (const auto& p : doc->liveScene()->instance().probes) names.probes.push_back(p.path);
     joints_ = hello.jointNames;
     probes_ = hello.probeNames;
-    return ipc::bindToScene(hello, names);
+    ipc::BindingReport report = ipc::bindToScene(hello, names);
+    if (report.ok) {
+      sessionFrames_ = 0;
+      frameRate_ = 0;
+      emit sessionStarted(doc);
+    }
+    return report;
   };
   handlers.onFrame = [this](const ipc::Frame& frame) {
     std::vector<ipc::ProbePoint> reply;
@@ -56,6 +63,13 @@ bool PipeController::open(const QString& name, QString* error) {
       values[joints_[i]] = frame.jointValues[i];
     }
     doc->applyJointValues(values);  // the view repaints from the event loop
+    // the frame rate from the simulated time step
+    if (sessionFrames_ > 0 && frame.time > lastTime_) {
+      frameRate_ = static_cast<int>(std::lround(1.0 / (frame.time - lastTime_)));
+    }
+    lastTime_ = frame.time;
+    ++sessionFrames_;
+    emit frameApplied(doc, frame.time);  // e.g. a recording renders it before the reply
     const auto& instance = doc->liveScene()->instance();
     const std::vector<ProbeReading> all = doc->probes();
     for (const std::string& p : probes_) {
@@ -66,7 +80,10 @@ bool PipeController::open(const QString& name, QString* error) {
     return reply;
   };
   handlers.onStateChange = [this](const ipc::ViewerStatus& s) {
+    const bool wasConnected = connected_;
+    connected_ = s.state == ipc::ViewerState::Connected;
     setStatus(QString::fromStdString(ipc::statusLine(s)));
+    if (wasConnected && !connected_) emit sessionEnded();
   };
   try {
     const std::string channel = name.isEmpty() ? ipc::defaultChannelName() : name.toStdString();
@@ -86,7 +103,12 @@ void PipeController::close() {
   timer_.stop();
   if (!link_) return;
   link_.reset();  // says bye to a connected simulator and removes the queues
+  if (connected_) {
+    connected_ = false;
+    emit sessionEnded();
+  }
   setStatus(tr("Pipe closed"));
+  emit closed();
 }
 
 }  // namespace bondsim::viewer

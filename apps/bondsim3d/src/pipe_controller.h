@@ -14,6 +14,7 @@ class ViewerLink;
 namespace bondsim::viewer {
 
 class MainWindow;
+class SceneDocument;
 
 /// The viewer's end of the pipe in the GUI: Open Pipe creates the channel, a
 /// timer polls it from the event loop, each frame moves the active document's
@@ -36,10 +37,23 @@ class PipeController : public QObject {
   const QString& statusText() const { return status_; }
   /// Frames answered since the pipe was opened.
   long framesServed() const { return frames_; }
+  /// True while a simulator is bound and sending frames.
+  bool isConnected() const { return connected_; }
+  /// The simulator's frame rate, 1 / (simulated time between its last two frames), rounded;
+  /// 0 before two frames of a session arrived.
+  int frameRate() const { return frameRate_; }
 
  signals:
   /// The connection state changed; `text` is for the status bar.
   void statusChanged(const QString& text);
+  /// A simulator bound to `document`'s scene; its frames follow.
+  void sessionStarted(SceneDocument* document);
+  /// The simulator's session ended (bye, death, error) or the pipe was closed.
+  void sessionEnded();
+  /// A frame at simulated `time` (s) posed `document`; emitted before the frame is answered.
+  void frameApplied(SceneDocument* document, double time);
+  /// Close Pipe (or the controller's end) removed the channel.
+  void closed();
 
  private:
   void setStatus(const QString& text);
@@ -51,6 +65,10 @@ class PipeController : public QObject {
   std::vector<std::string> joints_;  // the session's joint order
   std::vector<std::string> probes_;  // the session's probe order
   long frames_ = 0;
+  bool connected_ = false;
+  double lastTime_ = 0.0;  // s, simulated time of the session's last frame
+  long sessionFrames_ = 0;
+  int frameRate_ = 0;  // frames per simulated second
 };
 
 }  // namespace bondsim::viewer

@@ -20,6 +20,7 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), vtk_(new ui::VtkWidget(
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtk_);
   vtk_->renderer()->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  trace_.setVisible(false);
 }
 
 SceneView::~SceneView() {
@@ -46,6 +47,11 @@ void SceneView::showScene(const LiveScene& scene) {
   vtk_->renderer()->RemoveAllViewProps();
   fresh->addTo(vtk_->renderer());
   actors_ = std::move(fresh);
+  // a new scene: the trace starts afresh, on the first probe unless one was chosen that exists
+  trace_.addTo(vtk_->renderer());
+  const int probes = static_cast<int>(scene.instance().probes.size());
+  if (traceProbe_ >= probes || traceProbe_ < 0) traceProbe_ = probes > 0 ? 0 : -1;
+  trace_.clear();
   render::applyCameraView(vtk_->renderer(), render::CameraView::Iso);
   vtk_->update();
 }
@@ -53,6 +59,10 @@ void SceneView::showScene(const LiveScene& scene) {
 void SceneView::updateTransforms(const LiveScene& scene) {
   if (!actors_) return;
   actors_->updateTransforms(scene.kinematics());
+  if (traceProbe_ >= 0) {
+    const scene::Vec3 p = scene.kinematics().probeWorld(static_cast<size_t>(traceProbe_));
+    trace_.addPoint({p.x, p.y, p.z});
+  }
   vtk_->renderer()->ResetCameraClippingRange();
   vtk_->update();
 }
@@ -65,6 +75,31 @@ void SceneView::setCameraView(render::CameraView view, double zoom) {
 
 int SceneView::actorCount() const {
   return actors_ ? static_cast<int>(actors_->actors().size()) : 0;
+}
+
+}  // namespace bondsim::viewer
+
+namespace bondsim::viewer {
+
+void SceneView::setTraceProbe(int index) {
+  traceProbe_ = index;
+  trace_.clear();
+  vtk_->update();
+}
+
+void SceneView::setTraceVisible(bool visible) {
+  trace_.setVisible(visible);
+  vtk_->update();
+}
+
+void SceneView::clearTrace() {
+  trace_.clear();
+  vtk_->update();
+}
+
+QSize SceneView::pixelSize() const {
+  const double dpr = vtk_->devicePixelRatioF();
+  return {static_cast<int>(vtk_->width() * dpr), static_cast<int>(vtk_->height() * dpr)};
 }
 
 }  // namespace bondsim::viewer

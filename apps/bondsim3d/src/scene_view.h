@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bondsim/render/camera_view.h"
+#include "bondsim/render/probe_trace.h"
 
 class vtkOrientationMarkerWidget;
 
@@ -42,6 +43,19 @@ class SceneView : public QWidget {
   /// the embedded VTK widget
   ui::VtkWidget* vtkWidget() const { return vtk_; }
 
+  /// follows probe `index` (SceneInstance::probes; -1: none) with the trace, starting afresh
+  void setTraceProbe(int index);
+  /// the probe the trace follows; -1 for none
+  int traceProbe() const { return traceProbe_; }
+  /// shows or hides the trace (points are collected either way)
+  void setTraceVisible(bool visible);
+  /// forgets the trace's points
+  void clearTrace();
+  /// the live view's probe trace (View > Show Probe Trace)
+  const render::ProbeTrace& trace() const { return trace_; }
+  /// the view's size in device pixels, what a screenshot of it holds
+  QSize pixelSize() const;
+
  protected:
   /// adds the axes marker once the interactor exists
   void showEvent(QShowEvent* event) override;
@@ -50,6 +64,8 @@ class SceneView : public QWidget {
   ui::VtkWidget* vtk_;
   std::unique_ptr<render::SceneActors> actors_;
   vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
+  render::ProbeTrace trace_;
+  int traceProbe_ = -1;
 };
 
 /// background colour of every 3D view (r, g, b in 0-1)
