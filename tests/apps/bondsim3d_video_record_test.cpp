@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "bondsim/render/camera_view.h"
 #include "bondsim/render/rgb_image.h"
 #include "bondsim/render/scene_recorder.h"
 #include "bondsim/ui/surface_format.h"
@@ -314,6 +315,48 @@ class VideoRecordTest : public QObject {
              qPrintable(QString::number(redPixelsBesideTheAxes(shown))));
     window.showTraceAction()->setChecked(false);
     QCOMPARE(redPixelsBesideTheAxes(vtk->grabFramebuffer()), 0);
+  }
+
+  // the pictures of docs/viewer.md and docs/video.md, taken by the app of itself while it records
+  // the Robotino run; only with BONDSIM_DOC_IMAGES=<folder> (it takes a few minutes)
+  void docImagesOfARobotinoRecording() {
+    const QString folder = qEnvironmentVariable("BONDSIM_DOC_IMAGES");
+    if (folder.isEmpty()) QSKIP("set BONDSIM_DOC_IMAGES=<folder> to make the doc images");
+    MainWindow window;
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString error;
+    QVERIFY2(window.openFile(BONDSIM_SOURCE_DIR "/models/robotino/Projects/Robotino.xml", &error),
+             qPrintable(error));
+    const QString channel = QString("guivideo-doc-%1").arg(getpid());
+    QVERIFY(window.pipe()->open(channel, &error));
+    window.activeView()->setCameraView(bondsim::render::CameraView::Iso, 1.8);
+    window.showTraceAction()->setChecked(true);
+    RecordingRequest r = window.defaultVideoRequest();
+    r.file = kOut + "/robotino.mp4";
+    r.width = 1280;
+    r.height = 720;
+    r.traceProbe = window.activeView()->traceProbe();
+    ask(window, r);
+    window.startVideoAction()->trigger();
+    QVERIFY(window.videoRecording()->isRecording());
+    QProcess sim;
+    sim.setProcessChannelMode(QProcess::MergedChannels);
+    sim.start(BONDSIM_CLI,
+              {"run", BONDSIM_SOURCE_DIR "/models/robotino/robotino.bgm", "--suppress-alg",
+               "--connect", channel, "--pace", "fast", "--fps", "20", "--t-end", "25"});
+    QVERIFY(sim.waitForStarted());
+    QVERIFY(waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 900000));
+    QCOMPARE(sim.exitCode(), 0);
+    QTest::qWait(300);
+    QVERIFY(window.grab().toImage().save(folder + "/viewer_recording.png"));
+    const long frames = window.videoRecording()->frames();
+    window.endVideoAction()->trigger();
+    QTest::qWait(300);
+    QVERIFY(window.grab().toImage().save(folder + "/viewer_recording_ended.png"));
+    const RgbImage last = vt::decodeFrame(r.file.toStdString(), static_cast<int>(frames) - 1);
+    bondsim::render::writePng(last, (folder + "/video_robotino_frame.png").toStdString());
   }
 
   // the dialog: defaults filled in, sizes parsed, bad input explained

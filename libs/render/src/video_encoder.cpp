@@ -166,9 +166,10 @@ VideoEncoder::VideoEncoder(const VideoEncoderConfig& config) : state_(std::make_
   s.frame->width = c->width;
   s.frame->height = c->height;
   s.check(av_frame_get_buffer(s.frame, 0), "cannot allocate a video frame");
-  s.scaler =
-      sws_getContext(c->width, c->height, AV_PIX_FMT_RGB24, c->width, c->height, AV_PIX_FMT_YUV420P,
-                     SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  // no SWS_ACCURATE_RND: it disables swscale's SIMD rgb24 -> yuv420p path, which was about
+  // 1.5 times slower at 1280x720 for a rounding difference far below the encoder's own error
+  s.scaler = sws_getContext(c->width, c->height, AV_PIX_FMT_RGB24, c->width, c->height,
+                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (s.scaler == nullptr) {
     throw std::runtime_error(s.name + ": cannot set up the RGB to yuv420p conversion");
   }
