@@ -345,7 +345,7 @@ class VideoRecordTest : public QObject {
     sim.setProcessChannelMode(QProcess::MergedChannels);
     sim.start(BONDSIM_CLI,
               {"run", BONDSIM_SOURCE_DIR "/models/robotino/robotino.bgm", "--suppress-alg",
-               "--connect", channel, "--pace", "fast", "--fps", "20", "--t-end", "25"});
+               "--connect", channel, "--pace", "fast", "--fps", "20", "--t-end", "50"});
     QVERIFY(sim.waitForStarted());
     QVERIFY(waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 900000));
     QCOMPARE(sim.exitCode(), 0);
