@@ -83,6 +83,17 @@ int redPixelsBesideTheAxes(const QImage& image) {
   return n;
 }
 
+// pixels where some channel of `a` and `b` differs by more than `threshold`
+int pixelsOffBy(const RgbImage& a, const RgbImage& b, int threshold) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      n += bondsim::render::channelDistance(a.pixel(x, y), b.pixel(x, y)) > threshold ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 // the headless viewer's screenshot of the cart at angle t on the circle (the model's state at t)
 RgbImage headlessScreenshot(double t, int width, int height, const QString& png) {
   QProcess p;
@@ -218,9 +229,13 @@ class VideoRecordTest : public QObject {
     qInfo("last frame vs screenshot: mean |difference| r %.2f g %.2f b %.2f", diff.red, diff.green,
           diff.blue);
     QVERIFY2(diff.worst() < 6.0, qPrintable(QString::number(diff.worst())));
-    // and the first frame (t = 0) is further from it than the last one
-    const auto first = vt::compareImages(vt::decodeFrame(wanted.file.toStdString(), 0), shot);
-    QVERIFY(first.worst() > diff.worst());
+    // pixels far off: hardly any in the last frame, the moved cart (two places) in the first
+    const RgbImage first = vt::decodeFrame(wanted.file.toStdString(), 0);
+    const int offLast = pixelsOffBy(last, shot, 40);
+    const int offFirst = pixelsOffBy(first, shot, 40);
+    qInfo("pixels off by more than 40: last frame %d, first frame %d", offLast, offFirst);
+    QVERIFY(offLast <= 20);
+    QVERIFY(offFirst >= 60);
   }
 
   // End Video while the simulator still runs: a playable file with the frames received so far,
@@ -269,6 +284,39 @@ class VideoRecordTest : public QObject {
     QCOMPARE(window.videoRecording()->frames(), recorded);
     sim.kill();
     sim.waitForFinished();
+  }
+
+  // a simulator killed mid-run pauses the recording; the open file plays every frame received,
+  // and End Video later finishes it with the same frames
+  void aKilledSimulatorLeavesAPlayableFile() {
+    MainWindow window;
+    const QString channel = QString("guivideo-kill-%1").arg(getpid());
+    QVERIFY(setUp(window, channel));
+    RecordingRequest wanted = window.defaultVideoRequest();
+    wanted.file = kOut + "/killed.mp4";
+    wanted.width = 200;
+    wanted.height = 150;
+    ask(window, wanted);
+    window.startVideoAction()->trigger();
+    QProcess sim;
+    sim.start(BONDSIM_CLI, {"run", writeModel("killed"), "--connect", channel, "--pace", "realtime",
+                            "--t-end", "8"});
+    QVERIFY(sim.waitForStarted());
+    QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 15; }, 20000));
+    QVERIFY(!window.videoRecording()->isPaused());
+    sim.kill();  // SIGKILL: no bye
+    sim.waitForFinished();
+    QVERIFY(waitUntil([&] { return window.videoRecording()->isPaused(); }, 10000));
+    const long recorded = window.videoRecording()->frames();
+    QCOMPARE(recorded, window.pipe()->framesServed());
+    QVERIFY(window.recordingLabel()->text().contains(QString("(paused) %1 frames").arg(recorded)));
+    const auto paused = vt::probeVideo(wanted.file.toStdString());
+    QVERIFY2(paused.readable, paused.output.c_str());
+    QCOMPARE(paused.frames, recorded);
+    window.endVideoAction()->trigger();
+    const auto done = vt::probeVideo(wanted.file.toStdString());
+    QCOMPARE(done.frames, recorded);
+    QVERIFY(std::abs(done.duration - recorded / 20.0) < 1.0 / 20.0);
   }
 
   // the time stamp and the probe's path: in the file when switched on, in the live view with
