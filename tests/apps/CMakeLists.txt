@@ -106,3 +106,14 @@ target_compile_definitions(bondsim3d_video_record_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim3d_video_record_test bondsim-cli bondsim3d)
+
+# bondsim3d --serve --record with --time-stamp and --trace, driven by bondsim-cli
+bondsim_add_gui_gtest(bondsim3d_video_serve_test
+  SOURCES bondsim3d_video_serve_test.cpp
+  LIBS bondsim_video_probe bondsim_test_support
+  LABELS e2e render)
+target_include_directories(bondsim3d_video_serve_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim3d_video_serve_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_video_serve_test bondsim-cli bondsim3d)

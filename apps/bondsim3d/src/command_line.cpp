@@ -75,6 +75,10 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
       }
     } else if (a == "--record") {
       if (auto err = value(out.record)) return err;
+    } else if (a == "--time-stamp") {
+      out.timeStamp = true;
+    } else if (a == "--trace") {
+      if (auto err = value(out.trace)) return err;
     } else if (a == "--fps") {
       std::string text;
       if (auto err = value(text)) return err;
@@ -149,6 +153,9 @@ std::string usageText() {
          "  --sessions N                 with --serve: exit after N sessions (default: never)\n"
          "  --record FILE.mp4            with --serve: record every frame received (H.264)\n"
          "  --fps N                      with --record: the simulator's frame rate (default 20)\n"
+         "  --time-stamp                 with --record: burn the simulated time into each frame\n"
+         "  --trace PROBE                with --record: draw the path of PROBE, e.g.\n"
+         "                               Robotino/center\n"
          "  --window-screenshot FILE     grab the whole main window to PNG, exit\n"
          "  --show-xml                   start on the XML Output tab\n"
          "  --size WxH                   image size in pixels (default 800x600)\n"

@@ -26,6 +26,8 @@ struct CommandLine {
   int sessions = 0;          ///< --sessions N: exit after N sessions (0 = serve until killed)
   std::string record;        ///< --record FILE.mp4: record every frame received
   double fps = 20.0;         ///< --fps N: the simulator's frame rate, for the video's time base
+  bool timeStamp = false;    ///< --time-stamp: burn the simulated time into recorded frames
+  std::string trace;         ///< --trace PROBE: draw that probe's path in recorded frames
   bool help = false;         ///< --help
   bool version = false;      ///< --version
 };

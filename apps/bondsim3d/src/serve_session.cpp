@@ -13,9 +13,7 @@
 #include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/viewer_link.h"
 #include "bondsim/render/camera_view.h"
-#include "bondsim/render/offscreen_renderer.h"
-#include "bondsim/render/scene_actors.h"
-#include "bondsim/render/video_writer.h"
+#include "bondsim/render/scene_recorder.h"
 #include "live_scene.h"
 #include "scene_view.h"
 
@@ -47,19 +45,27 @@ int runServe(const CommandLine& options) {
     }
     std::unique_ptr<LiveScene> live = LiveScene::fromFile(options.files.front());
     live->applyJointValues(options.jointValues);
-    render::SceneActors actors(live->instance(), live->kinematics());
-    render::OffscreenRenderer off(options.width, options.height);
-    off.renderer()->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
-    actors.addTo(off.renderer());
-    render::applyCameraView(off.renderer(), *render::parseCameraView(options.camera));
-    off.renderer()->GetActiveCamera()->Zoom(options.zoom);
-    // the first render builds every pipeline and shader: do it before a simulator waits on it
-    (void)off.render();
-
-    render::VideoWriter video;
-    if (!options.record.empty()) {
-      video.open(options.record, options.width, options.height, static_cast<int>(options.fps));
+    // the overlays of File > Start Video, chosen on the command line
+    render::RecordingOverlays overlays;
+    overlays.timeStamp = options.timeStamp;
+    if (!options.trace.empty()) {
+      overlays.traceProbe = live->instance().findProbe(options.trace);
+      if (overlays.traceProbe < 0) {
+        std::cerr << "bondsim3d: --trace: " << options.files.front() << " has no probe '"
+                  << options.trace << "'\n";
+        return 1;
+      }
     }
+    render::SceneRecorder recorder(live->instance(), live->kinematics(), options.width,
+                                   options.height, overlays);
+    recorder.setBackground({kBackground[0], kBackground[1], kBackground[2]});
+    render::applyCameraView(recorder.renderer(), *render::parseCameraView(options.camera));
+    recorder.renderer()->GetActiveCamera()->Zoom(options.zoom);
+    // the first render builds every pipeline and shader: do it before a simulator waits on it
+    (void)recorder.render(0.0);
+
+    render::VideoWriter& video = recorder.video();
+    if (!options.record.empty()) recorder.open(options.record, static_cast<int>(options.fps));
     const ipc::SceneNames names = sceneNames(*live);
     std::vector<std::string> joints;  // the current session's joint order
     std::vector<int> probes;          // the current session's probe indices
@@ -72,6 +78,7 @@ int runServe(const CommandLine& options) {
       joints = hello.jointNames;
       probes.clear();
       for (const auto& p : hello.probeNames) probes.push_back(live->instance().findProbe(p));
+      if (report.ok) recorder.trace().clear();  // a new run draws a new path
       return report;
     };
     handlers.onFrame = [&](const ipc::Frame& frame) {
@@ -80,9 +87,12 @@ int runServe(const CommandLine& options) {
         values[joints[i]] = frame.jointValues[i];
       }
       live->applyJointValues(values);
-      actors.updateTransforms(live->kinematics());
-      const render::RgbImage image = off.render();  // every frame is rendered
-      if (video.isOpen()) video.addFrame(image);
+      if (video.isOpen()) {
+        recorder.record(live->kinematics(), frame.time);
+      } else {
+        recorder.pose(live->kinematics());
+        (void)recorder.render(frame.time);  // every frame is rendered
+      }
       ++frames;
       const std::vector<ProbeReading> all = live->probes();
       std::vector<ipc::ProbePoint> reply;
