@@ -78,24 +78,6 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
 
-# the modeller: editing, hierarchy, undo, files, build, run and plots (QTest, offscreen or Xvfb)
-bondsim_add_qtest(bondsim_run_test
-  SOURCES bondsim_run_test.cpp
-  LIBS bondsim_modeller_app
-  LABELS e2e)
-
-bondsim_add_qtest(bondsim_editor_test
-  SOURCES bondsim_editor_test.cpp
-  LIBS bondsim_modeller_app
-  LABELS e2e)
-
-bondsim_add_qtest(bondsim_plot_widget_test
-  SOURCES bondsim_plot_widget_test.cpp
-  LIBS bondsim::ui
-  LABELS e2e)
-target_compile_definitions(bondsim_run_test PRIVATE BONDSIM_APP="$<TARGET_FILE:bondsim>")
-add_dependencies(bondsim_run_test bondsim)
-
 # the viewer's File > Start Video / End Video with a real simulator, checked with ffprobe
 bondsim_add_qtest(bondsim3d_video_record_test
   SOURCES bondsim3d_video_record_test.cpp
@@ -117,3 +99,22 @@ target_compile_definitions(bondsim3d_video_serve_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim3d_video_serve_test bondsim-cli bondsim3d)
+
+# the modeller: editing, hierarchy, undo, files, build, run and plots (QTest, offscreen or Xvfb)
+bondsim_add_qtest(bondsim_run_test
+  SOURCES bondsim_run_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
+bondsim_add_qtest(bondsim_editor_test
+  SOURCES bondsim_editor_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
+bondsim_add_qtest(bondsim_plot_widget_test
+  SOURCES bondsim_plot_widget_test.cpp
+  LIBS bondsim::ui
+  LABELS e2e)
+target_compile_definitions(bondsim_run_test PRIVATE BONDSIM_APP="$<TARGET_FILE:bondsim>")
+add_dependencies(bondsim_run_test bondsim)
+

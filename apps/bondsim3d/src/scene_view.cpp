@@ -77,10 +77,6 @@ int SceneView::actorCount() const {
   return actors_ ? static_cast<int>(actors_->actors().size()) : 0;
 }
 
-}  // namespace bondsim::viewer
-
-namespace bondsim::viewer {
-
 void SceneView::setTraceProbe(int index) {
   traceProbe_ = index;
   trace_.clear();
