@@ -117,4 +117,3 @@ bondsim_add_qtest(bondsim_plot_widget_test
   LABELS e2e)
 target_compile_definitions(bondsim_run_test PRIVATE BONDSIM_APP="$<TARGET_FILE:bondsim>")
 add_dependencies(bondsim_run_test bondsim)
-
