@@ -78,6 +78,28 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
 
+# the viewer's File > Start Video / End Video with a real simulator, checked with ffprobe
+bondsim_add_qtest(bondsim3d_video_record_test
+  SOURCES bondsim3d_video_record_test.cpp
+  LIBS bondsim3d_app bondsim_video_probe
+  LABELS e2e render)
+target_include_directories(bondsim3d_video_record_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim3d_video_record_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_video_record_test bondsim-cli bondsim3d)
+
+# bondsim3d --serve --record with --time-stamp and --trace, driven by bondsim-cli
+bondsim_add_gui_gtest(bondsim3d_video_serve_test
+  SOURCES bondsim3d_video_serve_test.cpp
+  LIBS bondsim_video_probe bondsim_test_support
+  LABELS e2e render)
+target_include_directories(bondsim3d_video_serve_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim3d_video_serve_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_video_serve_test bondsim-cli bondsim3d)
+
 # the modeller: editing, hierarchy, undo, files, build, run and plots (QTest, offscreen or Xvfb)
 bondsim_add_qtest(bondsim_run_test
   SOURCES bondsim_run_test.cpp

@@ -133,6 +133,7 @@ VideoEncoder::VideoEncoder(const VideoEncoderConfig& config) : state_(std::make_
   if ((s.format->oformat->flags & AVFMT_GLOBALHEADER) != 0) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codecOptions = nullptr;
   av_dict_set(&codecOptions, "preset", settings.preset.c_str(), 0);
+  if (settings.zeroLatency) av_dict_set(&codecOptions, "tune", "zerolatency", 0);
   if (settings.bitrate > 0) {
     c->bit_rate = settings.bitrate;
   } else {
@@ -165,9 +166,10 @@ VideoEncoder::VideoEncoder(const VideoEncoderConfig& config) : state_(std::make_
   s.frame->width = c->width;
   s.frame->height = c->height;
   s.check(av_frame_get_buffer(s.frame, 0), "cannot allocate a video frame");
-  s.scaler =
-      sws_getContext(c->width, c->height, AV_PIX_FMT_RGB24, c->width, c->height, AV_PIX_FMT_YUV420P,
-                     SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  // no SWS_ACCURATE_RND: it disables swscale's SIMD rgb24 -> yuv420p path, which was about
+  // 1.5 times slower at 1280x720 for a rounding difference far below the encoder's own error
+  s.scaler = sws_getContext(c->width, c->height, AV_PIX_FMT_RGB24, c->width, c->height,
+                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (s.scaler == nullptr) {
     throw std::runtime_error(s.name + ": cannot set up the RGB to yuv420p conversion");
   }
@@ -192,6 +194,14 @@ void VideoEncoder::encode(const RgbImage& image) {
   s.frame->pts = s.frames;
   s.send(s.frame);
   ++s.frames;
+}
+
+void VideoEncoder::flushFragment() {
+  State& s = *state_;
+  // a null packet asks the fragmenting muxer to write out the fragment it holds
+  s.check(av_write_frame(s.format, nullptr), "cannot write a video fragment");
+  avio_flush(s.format->pb);
+  s.check(s.format->pb->error, "cannot flush the file");
 }
 
 void VideoEncoder::finish() {
