@@ -40,7 +40,7 @@ else
   echo "demo: no display; rendering under xvfb-run, as fast as the viewer answers"
   xvfb-run -a -s "-screen 0 1920x1080x24" env QT_XCB_GL_INTEGRATION=xcb_glx \
     "$viewer" --serve "$channel" --sessions 1 --record "$out/robotino.mp4" --fps 20 \
-    --size 1280x720 --camera iso --zoom 1.8 "$project" &
+    --size 1280x720 --camera iso --zoom 1.8 --time-stamp --trace Robotino/center "$project" &
   viewer_pid=$!
   status=0
   "$cli" "${run_args[@]}" --pace fast --connect-timeout 60 || status=$?
