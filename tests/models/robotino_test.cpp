@@ -111,11 +111,11 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
   // the aim, reached with the paper's roller switch once its output-only part left the solve
-  // (measured 2.10e-6 m, 1.46e-6 m, 7.90e-7 rad)
+  // (measured 1.98e-6 m, 1.47e-6 m, 7.86e-7 rad)
   EXPECT_LE(dx, 2.5e-6);
   EXPECT_LE(dy, 2.5e-6);
   EXPECT_LE(dphi, 1e-6);
-  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 0 and 148)
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 2 and 60)
   const auto& stats = trace.result.run.statistics;
   std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
               stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
@@ -129,16 +129,16 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   const LoadedModel loaded = loadModel(fullModel());
   // the paper has 28 + 206 (models/robotino/README.md explains the difference)
   const dae::ModelInfo info = compileLoaded(loaded).info();
-  EXPECT_EQ(info.sizeReport, "25 differential + 69 algebraic equations");
+  EXPECT_EQ(info.sizeReport, "28 differential + 75 algebraic equations");
   EXPECT_EQ(compileLoaded(loaded, false).info().sizeReport,
-            "43 differential + 571 algebraic equations");
+            "46 differential + 583 algebraic equations");
   // the roller switch of eqs. (10)-(11) only feeds the roller spins: evaluated, not an event;
-  // the 18 roller angles are quadratures, integrated apart from IDA's 25 states
+  // the 18 roller angles are quadratures, integrated apart from IDA's 28 states
   EXPECT_EQ(info.eventFunctions, 0u);
   EXPECT_EQ(info.explicitEquations, 39u);
   EXPECT_EQ(info.quadratures, 18u);
   EXPECT_EQ(info.uncontrolledStates, 18u);
-  EXPECT_EQ(info.states.size(), 43u);
+  EXPECT_EQ(info.states.size(), 46u);
 }
 
 }  // namespace
