@@ -33,6 +33,7 @@ TEST_P(SimplifyRule, GivesTheExpectedText) {
 INSTANTIATE_TEST_SUITE_P(
     Rules, SimplifyRule,
     ::testing::Values(
+        SimplifyCase{"x > 1 ? 0 : -0", "0"}, SimplifyCase{"x > 1 ? 2 : 2", "2"},
         SimplifyCase{"x*1", "x"}, SimplifyCase{"1*x", "x"}, SimplifyCase{"x*0", "0"},
         SimplifyCase{"0*sin(x)", "0"}, SimplifyCase{"x + 0", "x"}, SimplifyCase{"0 + x", "x"},
         SimplifyCase{"x - 0", "x"}, SimplifyCase{"0 - x", "-x"}, SimplifyCase{"--x", "x"},

@@ -49,6 +49,10 @@ Expr simplified(Op op, std::vector<Expr> args) {
   if (op == Op::Cond) {
     if (isNumber(args[0])) return args[0].value() != 0.0 ? args[1] : args[2];
     if (args[1] == args[2]) return args[1];
+    // equal numbers, 0 and -0 included (derivatives of held branches give c ? 0 : -0)
+    if (isNumber(args[1]) && isNumber(args[2]) && args[1].value() == args[2].value()) {
+      return num(args[1].value() == 0.0 ? 0.0 : args[1].value());
+    }
     return Expr::make(op, std::move(args));
   }
   Expr folded;
