@@ -1,7 +1,9 @@
 // per-frame cost of the viewer's recording (SceneRecorder: pose, offscreen render, capture, time
 // stamp, probe trace, H.264 on the worker thread, fragmented zero-latency MP4, as File > Start
 // Video records) of the Robotino scene at 1280x720, against the same frames without recording;
-// prints the overhead per libx264 preset. Needs a display:
+// prints the overhead per libx264 preset; and the live-view path (SceneRecorder::recordRendered:
+// the live view's own 860x700 frame, time stamp, encoding), which has no second render. Needs a
+// display:
 //   cmake/run-with-display.sh build/release/bench/render/bench_recording [--rounds=N] [--frames=N]
 #include <benchmark/benchmark.h>
 #include <vtkCamera.h>
@@ -16,6 +18,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bondsim/render/camera_view.h"
@@ -43,13 +46,15 @@ struct Mode {
   bool video;          // render the 1280x720 video frame offscreen too
   bool record;         // and encode it (else: pose + render only)
   const char* preset;  // libx264 preset when recording
+  bool fromLive;       // record the live view's own frame (its size) instead of a second render
 };
 constexpr auto kModes = std::to_array<Mode>({
-    {"live view only, not recording", false, false, ""},
-    {"+ 1280x720 frame, no encoding", true, false, ""},
-    {"+ recording, ultrafast", true, true, "ultrafast"},
-    {"+ recording, superfast", true, true, "superfast"},
-    {"+ recording, veryfast", true, true, "veryfast"},
+    {"live view only, not recording", false, false, "", false},
+    {"+ 1280x720 frame, no encoding", true, false, "", false},
+    {"+ recording, ultrafast", true, true, "ultrafast", false},
+    {"+ recording, superfast", true, true, "superfast", false},
+    {"+ recording, veryfast", true, true, "veryfast", false},
+    {"+ rec. of live frame, ultrafast", false, true, "ultrafast", true},
 });
 constexpr int kModeCount = static_cast<int>(kModes.size());
 
@@ -85,10 +90,13 @@ struct LiveView {
     off.renderer()->GetActiveCamera()->Zoom(3.0);
     for (int k = 0; k < 3; ++k) (void)off.render();
   }
-  void show(const scene::Kinematics& kin) {
+  // the view's frame, as the widget's frame tap hands it over
+  render::RgbImage show(const scene::Kinematics& kin) {
     actors.updateTransforms(kin);
     off.renderer()->ResetCameraClippingRange();
-    if (off.render().bytes().empty()) std::abort();
+    render::RgbImage frame = off.render();
+    if (frame.bytes().empty()) std::abort();
+    return frame;
   }
 };
 
@@ -98,7 +106,10 @@ Cost run(const Mode& mode, const scene::SceneInstance& scene, int frames, int ro
   LiveView view(scene, kin);
   render::RecordingOverlays overlays;
   overlays.traceProbe = scene.findProbe("Robotino/center");
-  render::SceneRecorder recorder(scene, kin, kWidth, kHeight, overlays);
+  // recording the live view's frame: a video of the view's size
+  const int width = mode.fromLive ? kViewWidth : kWidth;
+  const int height = mode.fromLive ? kViewHeight : kHeight;
+  render::SceneRecorder recorder(scene, kin, width, height, overlays);
   recorder.setBackground({0.93, 0.94, 0.96});
   render::applyCameraView(recorder.renderer(), render::CameraView::Iso);
   recorder.renderer()->GetActiveCamera()->Zoom(3.0);
@@ -116,8 +127,10 @@ Cost run(const Mode& mode, const scene::SceneInstance& scene, int frames, int ro
   for (int k = 0; k < frames; ++k) {
     const double t = (round * frames + k) / static_cast<double>(kFps);
     pose(kin, t);
-    view.show(kin);
-    if (mode.record) {
+    render::RgbImage shown = view.show(kin);
+    if (mode.fromLive) {
+      recorder.recordRendered(kin, std::move(shown), t);
+    } else if (mode.record) {
       recorder.record(kin, t);
     } else if (mode.video) {
       recorder.pose(kin);
@@ -202,7 +215,8 @@ int main(int argc, char** argv) {
       bytes[m].push_back(round[m].bytes);
       wallRatio[m].push_back(round[m].wall / round[0].wall);
       cpuRatio[m].push_back(round[m].cpu / round[0].cpu);
-      encodeRatio[m].push_back(round[m].cpu / round[1].cpu);
+      // the live frame path's only addition to its rendered frame is the encoding
+      encodeRatio[m].push_back(round[m].cpu / round[kModes[m].fromLive ? 0 : 1].cpu);
     }
   }
   std::printf(
@@ -220,7 +234,8 @@ int main(int argc, char** argv) {
   std::printf(
       "live view: %dx%d; ovh = per-frame cost / 'live view only' - 1 (what recording adds in the "
       "viewer);\nencode ovh = cpu / '+ 1280x720 frame, no encoding' - 1 (what encoding adds to a "
-      "rendered video frame); same round, median; the goal is <= +20%%\n",
+      "rendered video frame, for the live frame: / 'live view only' - 1); same round, median; "
+      "the goal is <= +20%%\n",
       kViewWidth, kViewHeight);
   return 0;
 }

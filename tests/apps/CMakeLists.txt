@@ -89,6 +89,15 @@ target_compile_definitions(bondsim3d_video_record_test PRIVATE
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim3d_video_record_test bondsim-cli bondsim3d)
 
+# File > Start Video at the live view's size: the view's own frames, fallback when resized
+bondsim_add_qtest(bondsim3d_video_live_test
+  SOURCES bondsim3d_video_live_test.cpp
+  LIBS bondsim3d_app bondsim_video_probe
+  LABELS e2e render)
+target_include_directories(bondsim3d_video_live_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim3d_video_live_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(bondsim3d_video_live_test bondsim-cli)
+
 # bondsim3d --serve --record with --time-stamp and --trace, driven by bondsim-cli
 bondsim_add_gui_gtest(bondsim3d_video_serve_test
   SOURCES bondsim3d_video_serve_test.cpp

@@ -142,5 +142,47 @@ TEST(SceneRecorder, AProbeTheSceneLacksIsRefused) {
   }
 }
 
+TEST(SceneRecorder, RecordsAFrameRenderedElsewhereWithItsTimeStamp) {
+  const auto scene = scene::loadScene(kCart);
+  scene::Kinematics kin(scene);
+  const auto file = testing::testFolder() / "rendered_elsewhere.mp4";
+  SceneRecorder recorder(scene, kin, 320, 240, overlays(true, 0));
+  recorder.open(file, 20, VideoSettings{.crf = 18});
+  // a plain grey picture stands in for the live view's frame
+  RgbImage grey(320, 240);
+  for (auto& byte : grey.bytes()) byte = 128;
+  for (int k = 0; k < 5; ++k) {
+    moveCart(kin, 0.2 * k);
+    recorder.recordRendered(kin, grey, k / 20.0);
+  }
+  // the recorder's own copy follows (trace points), so record() can take over
+  EXPECT_EQ(recorder.trace().size(), 5u);
+  EXPECT_EQ(recorder.video().framesWritten(), 5);
+  recorder.video().close();
+  const auto probe = testing::probeVideo(file);
+  ASSERT_TRUE(probe.readable) << probe.output;
+  EXPECT_EQ(probe.frames, 5);
+  EXPECT_EQ(probe.width, 320);
+  const RgbImage last = testing::decodeFrame(file, 4);
+  // the time stamp's black box top-left, the given picture elsewhere, no trace drawn into it
+  EXPECT_LT(channelDistance(last.pixel(3, 3), Rgb{0, 0, 0}), 20);
+  EXPECT_LT(channelDistance(last.pixel(160, 200), Rgb{128, 128, 128}), 6);
+  EXPECT_EQ(redPixels(last), 0);
+}
+
+TEST(SceneRecorder, AFrameOfAnotherSizeIsRefused) {
+  const auto scene = scene::loadScene(kCart);
+  const scene::Kinematics kin(scene);
+  SceneRecorder recorder(scene, kin, 160, 120);
+  try {
+    recorder.recordRendered(kin, RgbImage(200, 100), 0.0);
+    FAIL() << "a 200x100 frame was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a 200x100 frame cannot go into a 160x120 video"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace bondsim::render

@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <cmath>
+#include <utility>
 
 #include "bondsim/render/scene_recorder.h"
 #include "bondsim/ui/vtk_widget.h"
@@ -32,6 +33,14 @@ SceneDocument* VideoRecording::document() const {
 
 bool VideoRecording::isRecording() const {
   return recorder_ != nullptr;
+}
+
+bool VideoRecording::matchesLiveView(const RecordingRequest& request, const SceneView& view) {
+  // the probe whose path the view draws; -1 when it draws none
+  const int shown = view.trace().isVisible() ? view.traceProbe() : -1;
+  const int wanted = request.traceProbe >= 0 ? request.traceProbe : -1;
+  return view.isVisible() && view.pixelSize() == QSize(request.width, request.height) &&
+         shown == wanted;
 }
 
 bool VideoRecording::start(SceneDocument* document, SceneView* view,
@@ -71,7 +80,11 @@ bool VideoRecording::start(SceneDocument* document, SceneView* view,
   view_ = view;
   file_ = request.file;
   fps_ = request.fps;
+  request_ = request;
+  source_ =
+      matchesLiveView(request, *view) ? RecordingSource::LiveView : RecordingSource::Offscreen;
   frames_ = 0;
+  liveFrames_ = 0;
   rateWarned_ = false;
   paused_ = !pipe_->isConnected();
   // a rebuilt scene has other actors: the recording ends with the scene it was started on
@@ -141,8 +154,18 @@ void VideoRecording::onFrame(SceneDocument* document, double time) {
     emit pausedChanged(false);
   }
   try {
-    if (view_ != nullptr) recorder_->copyCamera(view_->vtkWidget()->renderer()->GetActiveCamera());
-    recorder_->record(document->liveScene()->kinematics(), time);
+    if (source_ == RecordingSource::LiveView && !liveViewStillMatches()) {
+      source_ = RecordingSource::Offscreen;
+      emit message(
+          tr("The view no longer matches the video (size or trace changed): the rest "
+             "of the recording is rendered offscreen"));
+    }
+    if (source_ != RecordingSource::LiveView || !recordLiveFrame(document, time)) {
+      if (view_ != nullptr) {
+        recorder_->copyCamera(view_->vtkWidget()->renderer()->GetActiveCamera());
+      }
+      recorder_->record(document->liveScene()->kinematics(), time);
+    }
   } catch (const std::exception& e) {
     fail(QString::fromStdString(e.what()));
     return;
@@ -161,6 +184,31 @@ void VideoRecording::onFrame(SceneDocument* document, double time) {
   lastTime_ = time;
   ++frames_;
   emit framesChanged(frames_);
+}
+
+}  // namespace bondsim::viewer
+
+namespace bondsim::viewer {
+
+bool VideoRecording::liveViewStillMatches() const {
+  return view_ != nullptr && matchesLiveView(request_, *view_);
+}
+
+bool VideoRecording::recordLiveFrame(SceneDocument* document, double time) {
+  // a synchronous paint of the posed view, its framebuffer read back by the tap
+  ui::VtkWidget* vtk = view_->vtkWidget();
+  liveFrame_.reset();
+  vtk->armFrameTap([this](render::RgbImage& frame) { liveFrame_ = std::move(frame); });
+  vtk->repaint();
+  vtk->disarmFrameTap();
+  if (!liveFrame_ || liveFrame_->width() != recorder_->width() ||
+      liveFrame_->height() != recorder_->height()) {
+    return false;  // no paint happened (or another size): this frame is rendered offscreen
+  }
+  recorder_->recordRendered(document->liveScene()->kinematics(), std::move(*liveFrame_), time);
+  liveFrame_.reset();
+  ++liveFrames_;
+  return true;
 }
 
 }  // namespace bondsim::viewer

@@ -3,8 +3,12 @@
 
 #include <QObject>
 #include <QPointer>
+#include <QSize>
 #include <QString>
 #include <memory>
+#include <optional>
+
+#include "bondsim/render/rgb_image.h"
 
 namespace bondsim::render {
 class SceneRecorder;
@@ -28,8 +32,18 @@ struct RecordingRequest {
   int traceProbe = -1;           ///< probe index whose path is drawn; -1: no trace
 };
 
-/// A recording of one document's scene, fed by the pipe: each frame a simulator sends is rendered
-/// offscreen at the chosen size with the live view's camera and appended to a fragmented MP4.
+/// How a recording gets its pictures.
+enum class RecordingSource {
+  LiveView,   ///< the live view's own rendered frame, read back after a synchronous repaint
+  Offscreen,  ///< a copy of the scene rendered offscreen at the video size with the view's camera
+};
+
+/// A recording of one document's scene, fed by the pipe: each frame a simulator sends is appended
+/// to a fragmented MP4. When the video has the live view's size in device pixels and the trace
+/// overlay shows what the view shows (no trace and the view's hidden, or both the same probe), the
+/// frame is the live view's own picture; otherwise it is rendered offscreen at the chosen size with
+/// the live view's camera. A view that stops matching (resized, trace switched) makes the rest of
+/// the recording offscreen (see docs/video.md).
 /// A simulator that leaves pauses the recording (the file is flushed and plays every frame so
 /// far); End Video, Close Pipe, closing the document or the window finish the file.
 class VideoRecording : public QObject {
@@ -51,10 +65,16 @@ class VideoRecording : public QObject {
   bool isPaused() const { return isRecording() && paused_; }
   /// frames written to the current (or last) file
   long frames() const { return frames_; }
+  /// of frames(), those that are the live view's own frames (the rest were rendered offscreen)
+  long liveFrames() const { return liveFrames_; }
   /// the current (or last) file
   const QString& file() const { return file_; }
   /// the document being recorded; nullptr when idle
   SceneDocument* document() const;
+  /// where the next frame comes from (the last recording's source when idle)
+  RecordingSource source() const { return source_; }
+  /// true when `request` for `view` can be recorded from the view's own frames
+  static bool matchesLiveView(const RecordingRequest& request, const SceneView& view);
   /// the offscreen recorder (nullptr when idle), e.g. for a screenshot of the recorded state
   render::SceneRecorder* recorder() const { return recorder_.get(); }
 
@@ -73,6 +93,8 @@ class VideoRecording : public QObject {
   void onSessionStarted(SceneDocument* document);
   void onSessionEnded();
   void fail(const QString& text);
+  bool liveViewStillMatches() const;
+  bool recordLiveFrame(SceneDocument* document, double time);
 
   PipeController* pipe_;
   QPointer<SceneDocument> document_;
@@ -80,7 +102,11 @@ class VideoRecording : public QObject {
   std::unique_ptr<render::SceneRecorder> recorder_;
   QString file_;
   int fps_ = 0;
+  RecordingSource source_ = RecordingSource::Offscreen;
+  RecordingRequest request_;                   // what Start Video asked for
+  std::optional<render::RgbImage> liveFrame_;  // what the view's frame tap handed over
   long frames_ = 0;
+  long liveFrames_ = 0;
   bool paused_ = true;
   bool rateWarned_ = false;
   double lastTime_ = 0.0;  // s, simulated time of the last recorded frame

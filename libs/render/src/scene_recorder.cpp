@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "bondsim/render/offscreen_renderer.h"
 #include "bondsim/render/scene_actors.h"
@@ -81,14 +82,20 @@ void SceneRecorder::pose(const scene::Kinematics& kinematics) {
   }
 }
 
+namespace {
+
+void stampTime(RgbImage& image, double time) {
+  TextStyle style;
+  style.scale = timeStampScale(image.height());
+  drawTimeStamp(image, time, style);
+}
+
+}  // namespace
+
 RgbImage SceneRecorder::render(double time) {
   impl_->off.renderer()->ResetCameraClippingRange();
   RgbImage image = impl_->off.render();
-  if (overlays_.timeStamp) {
-    TextStyle style;
-    style.scale = timeStampScale(image.height());
-    drawTimeStamp(image, time, style);
-  }
+  if (overlays_.timeStamp) stampTime(image, time);
   return image;
 }
 
@@ -103,3 +110,16 @@ void SceneRecorder::record(const scene::Kinematics& kinematics, double time) {
 }
 
 }  // namespace bondsim::render
+
+void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage frame,
+                                   double time) {
+  if (frame.width() != width() || frame.height() != height()) {
+    throw std::invalid_argument("SceneRecorder: a " + std::to_string(frame.width()) + "x" +
+                                std::to_string(frame.height()) + " frame cannot go into a " +
+                                std::to_string(width()) + "x" + std::to_string(height()) +
+                                " video");
+  }
+  pose(kinematics);
+  if (overlays_.timeStamp) stampTime(frame, time);
+  video_.addFrame(std::move(frame));
+}

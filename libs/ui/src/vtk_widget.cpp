@@ -19,6 +19,10 @@
 #include <vtkRenderer.h>
 
 #include <chrono>
+#include <cstring>
+#include <utility>
+
+#include "bondsim/render/rgb_image.h"
 
 namespace bondsim::ui {
 
@@ -136,10 +140,42 @@ void VtkWidget::paintGL() {
   state->vtkglClearColor(0.0, 0.0, 0.0, 1.0);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (tap_) readBackForTap(W, H);
   state->Pop();
   window_->SetReadyForRendering(false);
   lastFrameMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void VtkWidget::armFrameTap(FrameTap tap) {
+  tap_ = std::move(tap);
+}
+
+void VtkWidget::disarmFrameTap() {
+  tap_ = nullptr;
+}
+
+void VtkWidget::readBackForTap(int width, int height) {
+  // the frame as Qt will show it: the widget's own framebuffer, bottom row first
+  window_->GetState()->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, defaultFramebufferObject());
+  window_->GetState()->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+  render::RgbImage frame(width, height);
+  std::vector<std::uint8_t>& bytes = frame.bytes();
+  window_->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
+  // flip to rows top to bottom
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  std::vector<std::uint8_t> swap(row);
+  for (int y = 0; y < height / 2; ++y) {
+    std::uint8_t* top = bytes.data() + static_cast<std::size_t>(y) * row;
+    std::uint8_t* bottom = bytes.data() + static_cast<std::size_t>(height - 1 - y) * row;
+    std::memcpy(swap.data(), top, row);
+    std::memcpy(top, bottom, row);
+    std::memcpy(bottom, swap.data(), row);
+  }
+  FrameTap tap = std::move(tap_);  // one shot; the tap may arm the next one
+  tap_ = nullptr;
+  tap(frame);
 }
 
 void VtkWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEventId) {

@@ -69,6 +69,11 @@ class SceneRecorder {
   void open(const std::filesystem::path& file, int fps, const VideoSettings& settings = {});
   /// pose(), render() and VideoWriter::addFrame(): one video frame per simulator frame
   void record(const scene::Kinematics& kinematics, double time);
+  /// records a frame rendered elsewhere (e.g. read back from the live view, which must then show
+  /// the traced path itself): poses this recorder's own copy (transforms and trace, no render, so
+  /// record() can take over at any frame), burns the time stamp into `frame` and encodes it.
+  /// Throws std::invalid_argument when `frame` is not width() x height().
+  void recordRendered(const scene::Kinematics& kinematics, RgbImage frame, double time);
   /// the video writer (frames written, flush, close)
   VideoWriter& video() { return video_; }
 

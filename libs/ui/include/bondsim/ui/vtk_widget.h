@@ -2,10 +2,15 @@
 
 #include <vtkSmartPointer.h>
 #include <QOpenGLWidget>
+#include <functional>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
+
+namespace bondsim::render {
+class RgbImage;
+}
 
 namespace bondsim::ui {
 
@@ -26,6 +31,18 @@ class VtkWidget : public QOpenGLWidget {
   /// Time the last paintGL took, in milliseconds.
   double lastFrameMilliseconds() const { return lastFrameMs_; }
 
+  /// Receives a frame the widget has just drawn: its framebuffer in device pixels, row 0 at the
+  /// top.
+  using FrameTap = std::function<void(render::RgbImage& frame)>;
+  /// Arms a one-shot tap: the next paintGL reads the drawn frame back and hands it to `tap`.
+  /// Nothing is read back while no tap is armed. The tap runs inside paintGL with the GL context
+  /// current: it should only take the frame (it may move it away) and must not throw.
+  void armFrameTap(FrameTap tap);
+  /// Drops a tap that is still waiting for a paint (e.g. the widget was hidden).
+  void disarmFrameTap();
+  /// True while a tap waits for the next paint.
+  bool frameTapArmed() const { return static_cast<bool>(tap_); }
+
  protected:
   void initializeGL() override;
   void resizeGL(int width, int height) override;
@@ -38,11 +55,13 @@ class VtkWidget : public QOpenGLWidget {
  private:
   void forwardMouse(QMouseEvent* event, unsigned long vtkEventId);
   void cleanupGL();
+  void readBackForTap(int width, int height);
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
   double lastFrameMs_ = 0.0;  // ms
+  FrameTap tap_;              // armed until the next paintGL
 };
 
 }  // namespace bondsim::ui
