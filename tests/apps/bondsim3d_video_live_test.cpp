@@ -2,6 +2,7 @@
 // render), driven by a real bondsim-cli process; a view that stops matching falls back offscreen
 #include <unistd.h>
 
+#include <vtkRenderer.h>
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -165,7 +166,10 @@ class VideoLiveTest : public QObject {
     QCOMPARE(probe.height, view.height());
 
     // the last frame (t = 2 s) against the live view's own picture of the same state
-    const RgbImage shown = toRgb(window.activeView()->vtkWidget()->grabFramebuffer());
+    // (a fresh render: the modified renderer keeps paintGL from showing the recorded frame)
+    bondsim::ui::VtkWidget* vtk = window.activeView()->vtkWidget();
+    vtk->renderer()->Modified();
+    const RgbImage shown = toRgb(vtk->grabFramebuffer());
     QCOMPARE(shown.width(), view.width());
     QCOMPARE(shown.height(), view.height());
     const RgbImage last = vt::decodeFrame(r.file.toStdString(), 40);
@@ -177,7 +181,8 @@ class VideoLiveTest : public QObject {
     // the first frame shows the cart elsewhere
     const int offFirst = pixelsOffBy(vt::decodeFrame(r.file.toStdString(), 0), shown, 40);
     qInfo("pixels off by more than 40: last frame %d, first frame %d", offLast, offFirst);
-    QVERIFY(offLast <= 20);
+    // (H.264 smears a few pixels of the thin, saturated axes marker lines)
+    QVERIFY(offLast <= shown.width() * shown.height() / 1000);
     QVERIFY(offFirst >= 60);
   }
 

@@ -186,20 +186,16 @@ void VideoRecording::onFrame(SceneDocument* document, double time) {
   emit framesChanged(frames_);
 }
 
-}  // namespace bondsim::viewer
-
-namespace bondsim::viewer {
-
 bool VideoRecording::liveViewStillMatches() const {
   return view_ != nullptr && matchesLiveView(request_, *view_);
 }
 
 bool VideoRecording::recordLiveFrame(SceneDocument* document, double time) {
-  // a synchronous paint of the posed view, its framebuffer read back by the tap
+  // the posed view rendered at once, its framebuffer read back by the tap
   ui::VtkWidget* vtk = view_->vtkWidget();
   liveFrame_.reset();
   vtk->armFrameTap([this](render::RgbImage& frame) { liveFrame_ = std::move(frame); });
-  vtk->repaint();
+  vtk->renderNow();
   vtk->disarmFrameTap();
   if (!liveFrame_ || liveFrame_->width() != recorder_->width() ||
       liveFrame_->height() != recorder_->height()) {

@@ -109,8 +109,6 @@ void SceneRecorder::record(const scene::Kinematics& kinematics, double time) {
   video_.addFrame(render(time));
 }
 
-}  // namespace bondsim::render
-
 void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage frame,
                                    double time) {
   if (frame.width() != width() || frame.height() != height()) {
@@ -123,3 +121,5 @@ void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage
   if (overlays_.timeStamp) stampTime(frame, time);
   video_.addFrame(std::move(frame));
 }
+
+}  // namespace bondsim::render

@@ -10,14 +10,18 @@
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <utility>
@@ -68,6 +72,8 @@ VtkWidget::VtkWidget(QWidget* parent)
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(64, 64);
+  // renderNow() leaves a frame in the framebuffer that paintGL may show without redrawing
+  setUpdateBehavior(QOpenGLWidget::PartialUpdate);
 }
 
 VtkWidget::~VtkWidget() {
@@ -109,6 +115,7 @@ void VtkWidget::initializeGL() {
 }
 
 void VtkWidget::resizeGL(int width, int height) {
+  rendered_ = false;  // a new framebuffer
   const double dpr = devicePixelRatioF();
   const int w = static_cast<int>(width * dpr);
   const int h = static_cast<int>(height * dpr);
@@ -117,6 +124,39 @@ void VtkWidget::resizeGL(int width, int height) {
 }
 
 void VtkWidget::paintGL() {
+  // renderNow() drew this very scene already: just let Qt compose it
+  if (rendered_ && renderedStamp_ == sceneStamp()) {
+    rendered_ = false;
+    return;
+  }
+  rendered_ = false;
+  renderFrame();
+}
+
+bool VtkWidget::renderNow() {
+  if (!isVisible() || !isValid()) return false;
+  makeCurrent();  // binds the widget's framebuffer
+  renderFrame();
+  glFlush();
+  doneCurrent();
+  rendered_ = true;
+  renderedStamp_ = sceneStamp();
+  update();
+  return true;
+}
+
+std::uint64_t VtkWidget::sceneStamp() const {
+  // anything that makes the picture look different moves one of these modification times
+  vtkMTimeType stamp = std::max(renderer_->GetMTime(), renderer_->GetActiveCamera()->GetMTime());
+  stamp = std::max(stamp, window_->GetMTime());
+  vtkPropCollection* props = renderer_->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it)) stamp = std::max(stamp, prop->GetRedrawMTime());
+  return stamp;
+}
+
+void VtkWidget::renderFrame() {
   const auto start = std::chrono::steady_clock::now();
   vtkOpenGLState* state = window_->GetState();
   state->Reset();

@@ -2,6 +2,7 @@
 
 #include <vtkSmartPointer.h>
 #include <QOpenGLWidget>
+#include <cstdint>
 #include <functional>
 
 class vtkGenericOpenGLRenderWindow;
@@ -42,6 +43,11 @@ class VtkWidget : public QOpenGLWidget {
   void disarmFrameTap();
   /// True while a tap waits for the next paint.
   bool frameTapArmed() const { return static_cast<bool>(tap_); }
+  /// Renders the scene into the widget's framebuffer at once, outside Qt's paint cycle (an armed
+  /// tap gets the frame), and schedules its composition: the next paintGL shows this frame
+  /// without rendering again unless the scene, camera or size changed meanwhile. False (nothing
+  /// rendered) while the widget is hidden or has no GL context yet.
+  bool renderNow();
 
  protected:
   void initializeGL() override;
@@ -56,12 +62,16 @@ class VtkWidget : public QOpenGLWidget {
   void forwardMouse(QMouseEvent* event, unsigned long vtkEventId);
   void cleanupGL();
   void readBackForTap(int width, int height);
+  void renderFrame();
+  std::uint64_t sceneStamp() const;
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
-  double lastFrameMs_ = 0.0;  // ms
-  FrameTap tap_;              // armed until the next paintGL
+  double lastFrameMs_ = 0.0;         // ms
+  FrameTap tap_;                     // armed until the next paintGL
+  bool rendered_ = false;            // the framebuffer holds renderNow()'s frame, not yet composed
+  std::uint64_t renderedStamp_ = 0;  // sceneStamp() of that frame
 };
 
 }  // namespace bondsim::ui
