@@ -10,15 +10,23 @@
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <utility>
+
+#include "bondsim/render/rgb_image.h"
 
 namespace bondsim::ui {
 
@@ -64,6 +72,8 @@ VtkWidget::VtkWidget(QWidget* parent)
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(64, 64);
+  // renderNow() leaves a frame in the framebuffer that paintGL may show without redrawing
+  setUpdateBehavior(QOpenGLWidget::PartialUpdate);
 }
 
 VtkWidget::~VtkWidget() {
@@ -105,6 +115,7 @@ void VtkWidget::initializeGL() {
 }
 
 void VtkWidget::resizeGL(int width, int height) {
+  rendered_ = false;  // a new framebuffer
   const double dpr = devicePixelRatioF();
   const int w = static_cast<int>(width * dpr);
   const int h = static_cast<int>(height * dpr);
@@ -113,6 +124,39 @@ void VtkWidget::resizeGL(int width, int height) {
 }
 
 void VtkWidget::paintGL() {
+  // renderNow() drew this very scene already: just let Qt compose it
+  if (rendered_ && renderedStamp_ == sceneStamp()) {
+    rendered_ = false;
+    return;
+  }
+  rendered_ = false;
+  renderFrame();
+}
+
+bool VtkWidget::renderNow() {
+  if (!isVisible() || !isValid()) return false;
+  makeCurrent();  // binds the widget's framebuffer
+  renderFrame();
+  glFlush();
+  doneCurrent();
+  rendered_ = true;
+  renderedStamp_ = sceneStamp();
+  update();
+  return true;
+}
+
+std::uint64_t VtkWidget::sceneStamp() const {
+  // anything that makes the picture look different moves one of these modification times
+  vtkMTimeType stamp = std::max(renderer_->GetMTime(), renderer_->GetActiveCamera()->GetMTime());
+  stamp = std::max(stamp, window_->GetMTime());
+  vtkPropCollection* props = renderer_->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it)) stamp = std::max(stamp, prop->GetRedrawMTime());
+  return stamp;
+}
+
+void VtkWidget::renderFrame() {
   const auto start = std::chrono::steady_clock::now();
   vtkOpenGLState* state = window_->GetState();
   state->Reset();
@@ -136,10 +180,42 @@ void VtkWidget::paintGL() {
   state->vtkglClearColor(0.0, 0.0, 0.0, 1.0);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (tap_) readBackForTap(W, H);
   state->Pop();
   window_->SetReadyForRendering(false);
   lastFrameMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void VtkWidget::armFrameTap(FrameTap tap) {
+  tap_ = std::move(tap);
+}
+
+void VtkWidget::disarmFrameTap() {
+  tap_ = nullptr;
+}
+
+void VtkWidget::readBackForTap(int width, int height) {
+  // the frame as Qt will show it: the widget's own framebuffer, bottom row first
+  window_->GetState()->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, defaultFramebufferObject());
+  window_->GetState()->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+  render::RgbImage frame(width, height);
+  std::vector<std::uint8_t>& bytes = frame.bytes();
+  window_->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
+  // flip to rows top to bottom
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  std::vector<std::uint8_t> swap(row);
+  for (int y = 0; y < height / 2; ++y) {
+    std::uint8_t* top = bytes.data() + static_cast<std::size_t>(y) * row;
+    std::uint8_t* bottom = bytes.data() + static_cast<std::size_t>(height - 1 - y) * row;
+    std::memcpy(swap.data(), top, row);
+    std::memcpy(top, bottom, row);
+    std::memcpy(bottom, swap.data(), row);
+  }
+  FrameTap tap = std::move(tap_);  // one shot; the tap may arm the next one
+  tap_ = nullptr;
+  tap(frame);
 }
 
 void VtkWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEventId) {

@@ -2,10 +2,16 @@
 
 #include <vtkSmartPointer.h>
 #include <QOpenGLWidget>
+#include <cstdint>
+#include <functional>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
+
+namespace bondsim::render {
+class RgbImage;
+}
 
 namespace bondsim::ui {
 
@@ -26,6 +32,23 @@ class VtkWidget : public QOpenGLWidget {
   /// Time the last paintGL took, in milliseconds.
   double lastFrameMilliseconds() const { return lastFrameMs_; }
 
+  /// Receives a frame the widget has just drawn: its framebuffer in device pixels, row 0 at the
+  /// top.
+  using FrameTap = std::function<void(render::RgbImage& frame)>;
+  /// Arms a one-shot tap: the next paintGL reads the drawn frame back and hands it to `tap`.
+  /// Nothing is read back while no tap is armed. The tap runs inside paintGL with the GL context
+  /// current: it should only take the frame (it may move it away) and must not throw.
+  void armFrameTap(FrameTap tap);
+  /// Drops a tap that is still waiting for a paint (e.g. the widget was hidden).
+  void disarmFrameTap();
+  /// True while a tap waits for the next paint.
+  bool frameTapArmed() const { return static_cast<bool>(tap_); }
+  /// Renders the scene into the widget's framebuffer at once, outside Qt's paint cycle (an armed
+  /// tap gets the frame), and schedules its composition: the next paintGL shows this frame
+  /// without rendering again unless the scene, camera or size changed meanwhile. False (nothing
+  /// rendered) while the widget is hidden or has no GL context yet.
+  bool renderNow();
+
  protected:
   void initializeGL() override;
   void resizeGL(int width, int height) override;
@@ -38,11 +61,17 @@ class VtkWidget : public QOpenGLWidget {
  private:
   void forwardMouse(QMouseEvent* event, unsigned long vtkEventId);
   void cleanupGL();
+  void readBackForTap(int width, int height);
+  void renderFrame();
+  std::uint64_t sceneStamp() const;
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
-  double lastFrameMs_ = 0.0;  // ms
+  double lastFrameMs_ = 0.0;         // ms
+  FrameTap tap_;                     // armed until the next paintGL
+  bool rendered_ = false;            // the framebuffer holds renderNow()'s frame, not yet composed
+  std::uint64_t renderedStamp_ = 0;  // sceneStamp() of that frame
 };
 
 }  // namespace bondsim::ui
