@@ -19,6 +19,7 @@
 #include "pipe_controller.h"
 #include "scene_document.h"
 #include "scene_view.h"
+#include "video_gui_helpers.h"
 #include "video_probe.h"
 #include "video_recording.h"
 
@@ -28,25 +29,16 @@ using bondsim::viewer::RecordingRequest;
 using bondsim::viewer::RecordingSource;
 using bondsim::viewer::VideoRecording;
 namespace vt = bondsim::render::testing;
+using bondsim::viewer::testing::pixelsOffBy;
+using bondsim::viewer::testing::waitUntil;
 
 namespace {
 
 const QString kScene = BONDSIM_SOURCE_DIR "/tests/render/data/Robots/TraceCart.xml";
 const QString kOut = BONDSIM_BINARY_DIR "/test-output/video-live";
 
-// the circle model driving the cart's joints and asking for its centre probe
 QString writeModel(const QString& name) {
-  QFile in(BONDSIM_SOURCE_DIR "/tests/apps/data/connected_circle.bgm");
-  if (!in.open(QIODevice::ReadOnly)) return {};
-  QByteArray model = in.readAll();
-  model.replace("base/x base/y base/theta", "TraceCart/x TraceCart/y TraceCart/theta");
-  model.replace("tool.x tool.y time", "TraceCart/center.x TraceCart/center.y time");
-  QDir().mkpath(kOut);
-  const QString file = kOut + "/" + name + ".bgm";
-  QFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) return {};
-  out.write(model);
-  return file;
+  return bondsim::viewer::testing::writeCartModel(kOut, name);
 }
 
 // a grab of the widget as an RgbImage (rows top to bottom)
@@ -58,26 +50,6 @@ RgbImage toRgb(const QImage& grabbed) {
     std::copy(row, row + 3 * rgb.width(), image.bytes().begin() + 3L * y * rgb.width());
   }
   return image;
-}
-
-// pixels where some channel of `a` and `b` differs by more than `threshold`
-int pixelsOffBy(const RgbImage& a, const RgbImage& b, int threshold) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width(); ++x) {
-      n += bondsim::render::channelDistance(a.pixel(x, y), b.pixel(x, y)) > threshold ? 1 : 0;
-    }
-  }
-  return n;
-}
-
-// waits (serving the event loop) until `done` or `ms` passed
-template <typename F>
-bool waitUntil(F done, int ms) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < ms) QTest::qWait(10);
-  return done();
 }
 
 }  // namespace

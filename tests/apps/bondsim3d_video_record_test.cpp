@@ -26,6 +26,7 @@
 #include "scene_document.h"
 #include "scene_view.h"
 #include "video_dialog.h"
+#include "video_gui_helpers.h"
 #include "video_probe.h"
 #include "video_recording.h"
 
@@ -33,25 +34,16 @@ using bondsim::render::RgbImage;
 using bondsim::viewer::MainWindow;
 using bondsim::viewer::RecordingRequest;
 namespace vt = bondsim::render::testing;
+using bondsim::viewer::testing::pixelsOffBy;
+using bondsim::viewer::testing::waitUntil;
 
 namespace {
 
 const QString kScene = BONDSIM_SOURCE_DIR "/tests/render/data/Robots/TraceCart.xml";
 const QString kOut = BONDSIM_BINARY_DIR "/test-output/video-gui";
 
-// the circle model driving the cart's joints and asking for its centre probe
 QString writeModel(const QString& name) {
-  QFile in(BONDSIM_SOURCE_DIR "/tests/apps/data/connected_circle.bgm");
-  if (!in.open(QIODevice::ReadOnly)) return {};
-  QByteArray model = in.readAll();
-  model.replace("base/x base/y base/theta", "TraceCart/x TraceCart/y TraceCart/theta");
-  model.replace("tool.x tool.y time", "TraceCart/center.x TraceCart/center.y time");
-  QDir().mkpath(kOut);
-  const QString file = kOut + "/" + name + ".bgm";
-  QFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) return {};
-  out.write(model);
-  return file;
+  return bondsim::viewer::testing::writeCartModel(kOut, name);
 }
 
 // clearly the trace's red
@@ -83,17 +75,6 @@ int redPixelsBesideTheAxes(const QImage& image) {
   return n;
 }
 
-// pixels where some channel of `a` and `b` differs by more than `threshold`
-int pixelsOffBy(const RgbImage& a, const RgbImage& b, int threshold) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width(); ++x) {
-      n += bondsim::render::channelDistance(a.pixel(x, y), b.pixel(x, y)) > threshold ? 1 : 0;
-    }
-  }
-  return n;
-}
-
 // the headless viewer's screenshot of the cart at angle t on the circle (the model's state at t)
 RgbImage headlessScreenshot(double t, int width, int height, const QString& png) {
   QProcess p;
@@ -109,15 +90,6 @@ RgbImage headlessScreenshot(double t, int width, int height, const QString& png)
     return {};
   }
   return bondsim::render::readPng(png.toStdString());
-}
-
-// waits (serving the event loop) until `done` or `ms` passed
-template <typename F>
-bool waitUntil(F done, int ms) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < ms) QTest::qWait(10);
-  return done();
 }
 
 }  // namespace
