@@ -41,7 +41,9 @@ Table readCsv(const std::string& file) {
 
 /// Runs a model and returns its table; fails the test on a non-zero exit.
 Table run(const std::string& model, std::vector<std::string> extra = {}) {
-  const std::string csv = std::string(BONDSIM_BINARY_DIR) + "/cli_" + model + ".csv";
+  // one file per test: ctest runs the tests of this file in parallel
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string csv = std::string(BONDSIM_BINARY_DIR) + "/cli_" + model + "_" + test + ".csv";
   std::vector<std::string> args{"run", kModels + model + ".bgm", "--out", csv, "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = runProcess(BONDSIM_CLI, args);
