@@ -81,12 +81,15 @@ std::vector<bondgraph::Port> ModelDocument::portsOf(const Component& c) const {
   }
 }
 
+Component& ModelDocument::editableComponent(Document& document, const std::string& name) {
+  if (Component* c = document.component(name)) return *c;
+  throw std::runtime_error("there is no component '" + name + "'");
+}
+
 Document& ModelDocument::editableDocument(Model& model, const DocumentPath& path) {
   Document* doc = &model.root;
   for (const auto& name : path) {
-    Component* c = nullptr;
-    for (auto& k : doc->components) c = k.name == name ? &k : c;
-    if (c == nullptr) throw std::runtime_error("there is no component '" + name + "'");
+    Component* c = &editableComponent(*doc, name);
     if (!c->document)
       throw std::runtime_error("the document of library component '" + c->reference +
                                "' is read-only here: edit " + c->reference + ".bgc");

@@ -56,6 +56,9 @@ class ModelDocument : public QObject {
   /// The editable document at `path` inside `model`; throws std::runtime_error when there
   /// is none or it is read-only.
   static bondgraph::Document& editableDocument(bondgraph::Model& model, const DocumentPath& path);
+  /// The component called `name` in `document`; throws std::runtime_error naming it if absent.
+  static bondgraph::Component& editableComponent(bondgraph::Document& document,
+                                                 const std::string& name);
   /// Replaces the model (used by undo and redo; the file name is kept) and emits changed().
   void replaceModel(bondgraph::Model model);
 

@@ -22,9 +22,7 @@ using bondgraph::PortSpec;
 namespace {
 
 Component& find(Document& d, const std::string& name) {
-  for (auto& c : d.components)
-    if (c.name == name) return c;
-  throw std::runtime_error("there is no component '" + name + "'");
+  return ModelDocument::editableComponent(d, name);
 }
 
 }  // namespace

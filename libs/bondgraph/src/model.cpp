@@ -1,5 +1,7 @@
 #include "bondsim/bondgraph/model.h"
 
+#include <utility>
+
 #include "bondsim/bondgraph/model_error.h"
 
 namespace bondsim::bondgraph {
@@ -46,6 +48,10 @@ const Component* Document::component(std::string_view wanted) const {
     if (c.name == wanted) return &c;
   }
   return nullptr;
+}
+
+Component* Document::component(std::string_view wanted) {
+  return const_cast<Component*>(std::as_const(*this).component(wanted));
 }
 
 ModelError::ModelError(std::string file, int line, std::string element, std::string message)

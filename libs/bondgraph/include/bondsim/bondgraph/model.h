@@ -66,10 +66,10 @@ struct EndPoint {
 /// A bond (power) or a signal line between two end points; power flows, or the
 /// signal travels, from `from` to `to`.
 struct Connection {
-  EndPoint from;               ///< where it starts
-  EndPoint to;                 ///< where it ends (the half- or full arrow)
-  std::vector<Point> route;    ///< intermediate corner points, canvas units
-  int line = 0;                ///< source line, 0 when built in memory
+  EndPoint from;             ///< where it starts
+  EndPoint to;               ///< where it ends (the half- or full arrow)
+  std::vector<Point> route;  ///< intermediate corner points, canvas units
+  int line = 0;              ///< source line, 0 when built in memory
   friend bool operator==(const Connection& a, const Connection& b) {
     return a.from == b.from && a.to == b.to && a.route == b.route;
   }
@@ -80,15 +80,15 @@ struct Document;
 /// A component placed in a document: an elementary element, a signal block or
 /// a word model (inline document, or a library reference by name).
 struct Component {
-  std::string name;                    ///< unique within the document
+  std::string name;                      ///< unique within the document
   ElementKind kind = ElementKind::Word;  ///< what it is
-  Placement placement;                 ///< where it is drawn
-  std::vector<Port> ports;             ///< declared ports (kinds with hasDeclaredPorts)
-  std::vector<Property> properties;    ///< relations and settings, by name
-  std::vector<Parameter> parameters;   ///< values that override the defaults inside
-  std::string reference;               ///< library component name; "" when inline or elementary
-  std::unique_ptr<Document> document;  ///< inline word-model document, else null
-  int line = 0;                        ///< source line, 0 when built in memory
+  Placement placement;                   ///< where it is drawn
+  std::vector<Port> ports;               ///< declared ports (kinds with hasDeclaredPorts)
+  std::vector<Property> properties;      ///< relations and settings, by name
+  std::vector<Parameter> parameters;     ///< values that override the defaults inside
+  std::string reference;                 ///< library component name; "" when inline or elementary
+  std::unique_ptr<Document> document;    ///< inline word-model document, else null
+  int line = 0;                          ///< source line, 0 when built in memory
 
   Component();
   ~Component();
@@ -119,6 +119,8 @@ struct Document {
   Document clone() const;
   /// The component with that name, or nullptr.
   const Component* component(std::string_view name) const;
+  /// The component with that name, or nullptr (writable).
+  Component* component(std::string_view name);
 };
 
 /// A named result the run reports: an expression over hierarchical names such
@@ -134,33 +136,34 @@ struct Output {
 
 /// Default run settings stored with a model (the CLI and Run dialog override them).
 struct RunSettings {
-  double endTime = 10.0;         ///< s
-  double outputInterval = 0.01;  ///< s
-  double maxStep = 0.0;          ///< s, 0 = unlimited
-  double relTol = 1e-6;          ///< relative error
-  double absTol = 1e-6;          ///< absolute error
+  double endTime = 10.0;                    ///< s
+  double outputInterval = 0.01;             ///< s
+  double maxStep = 0.0;                     ///< s, 0 = unlimited
+  double relTol = 1e-6;                     ///< relative error
+  double absTol = 1e-6;                     ///< absolute error
   bool suppressAlgebraicErrorTest = false;  ///< index-2 models: no error test on algebraic unknowns
   friend bool operator==(const RunSettings&, const RunSettings&) = default;
 };
 
 /// A whole bond-graph model: the top-level document plus model-wide data.
 struct Model {
-  std::string name;                       ///< model name
-  std::string description;                ///< free text
-  std::vector<std::string> libraryPaths;  ///< folders searched for referenced components, relative to the file
-  Document root;                          ///< the top-level document (it has no ports)
-  std::vector<Output> outputs;            ///< named outputs
-  RunSettings run;                        ///< default run settings
-  std::string sourceFile;                 ///< where it was read from ("" in memory)
+  std::string name;         ///< model name
+  std::string description;  ///< free text
+  std::vector<std::string>
+      libraryPaths;  ///< folders searched for referenced components, relative to the file
+  Document root;     ///< the top-level document (it has no ports)
+  std::vector<Output> outputs;  ///< named outputs
+  RunSettings run;              ///< default run settings
+  std::string sourceFile;       ///< where it was read from ("" in memory)
 };
 
 /// A reusable word-model definition from a library folder (a `component` file).
 struct ComponentDefinition {
-  std::string name;          ///< library name, e.g. "Wheel"
-  std::string description;   ///< free text
-  std::vector<Port> ports;   ///< external ports
-  Document document;         ///< its inside
-  std::string sourceFile;    ///< the file it came from
+  std::string name;         ///< library name, e.g. "Wheel"
+  std::string description;  ///< free text
+  std::vector<Port> ports;  ///< external ports
+  Document document;        ///< its inside
+  std::string sourceFile;   ///< the file it came from
 };
 
 }  // namespace bondsim::bondgraph
