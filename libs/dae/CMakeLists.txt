@@ -23,6 +23,7 @@ bondsim_add_library(dae
     src/compiler/hierarchy_walk.cpp
     src/compiler/flattener.cpp
     src/compiler/event_lowering.cpp
+    src/compiler/event_modes.cpp
     src/compiler/structural_analysis.cpp
     src/compiler/trivial_elimination.cpp
     src/compiler/output_partition.cpp

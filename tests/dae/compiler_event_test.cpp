@@ -85,7 +85,7 @@ TEST(CompilerEvents, FloorComparisonAndAbsAreHeldBetweenRoots) {
 TEST(CompilerEvents, EventModelJacobianMatchesFiniteDifferences) {
   EXPECT_EQ(jacobianMismatches(compileModel(switchedInput(), withEvents()), 0.2), "");
   EXPECT_EQ(compileModel(switchedInput(), withEvents()).info().eventFunctions,
-            4u);  // comparison 1, floor 2, abs 1
+            5u);  // comparison 2 (g - h, g + h), floor 2, abs 1
 }
 
 }  // namespace

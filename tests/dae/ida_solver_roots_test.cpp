@@ -125,7 +125,7 @@ TEST(IdaSolverRoots, ThrowingHookBecomesSolverErrorWithTime) {
     FAIL() << "expected a SolverError";
   } catch (const SolverError& error) {
     EXPECT_NEAR(error.time(), std::acos(2.0 * kSector / 2.5), 1e-7);
-    EXPECT_NE(std::string(error.what()).find("onRoot failed at t = 0.57"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("event at t = 0.57"), std::string::npos)
         << error.what();
     EXPECT_NE(std::string(error.what()).find("sector table missing"), std::string::npos);
   }

@@ -36,3 +36,11 @@ RootResponse DaeSystem::onRoot(double, std::span<const int>, std::span<double>, 
 }
 
 }  // namespace bondsim::dae
+
+namespace bondsim::dae {
+
+bool DaeSystem::eventDue(double, std::span<const double>, std::span<const double>) const {
+  return false;
+}
+
+}  // namespace bondsim::dae

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <vector>
 
 #include "ida_diagnostics.h"
 #include "ida_output_grid.h"
@@ -34,9 +35,10 @@ RunResult IdaSession::run(const OutputCallback& output) {
   long long k = 1;
   while (running && k <= grid.count) {
     const double tout = grid.time(k);
-    // a restart exactly at an output time: IDA cannot step zero length, report directly
+    // a restart exactly at an output time: IDA cannot step zero length, report directly (the
+    // event rows, when asked for, have reported it already)
     if (restartedAt == result.finalTime && tooClose(tout, restartedAt)) {
-      running = emit(tout);
+      if (!(options_.eventRows && eventRowTime_ == restartedAt)) running = emit(tout);
       ++k;
       continue;
     }
@@ -45,13 +47,30 @@ RunResult IdaSession::run(const OutputCallback& output) {
     checkSolve(flag, "IDASolve", tret);
     result.finalTime = tret;
     if (flag == IDA_ROOT_RETURN) {
-      const RootResponse response = handleRoot(tret, tout, result);
+      const RootResponse response = handleEvent(tret, tout, result, true, false, output);
       if (response == RootResponse::kStop) running = false;
       if (response == RootResponse::kReinitialise) restartedAt = tret;
       continue;
     }
+    // a mode due here that no root reported (its switching function sat on zero): the row
+    // carries the values after it
+    if (system_.eventDue(tret, w(), wdot())) {
+      const RootResponse response = handleEvent(tret, tout, result, false, false, output);
+      if (response == RootResponse::kStop) break;
+      if (response == RootResponse::kReinitialise) restartedAt = tret;
+      if (options_.eventRows && eventRowTime_ == tret) {
+        ++k;
+        continue;
+      }
+    }
     running = emit(tret);
     ++k;
+    // an input changed by the output call (a viewer's reply) holds from here on
+    if (running && system_.takeInputChange()) {
+      const double next = k <= grid.count ? grid.time(k) : tret;
+      handleEvent(tret, next, result, false, true, OutputCallback{});
+      restartedAt = tret;
+    }
   }
   return finish(result, running, started);
 }
@@ -66,22 +85,33 @@ RunResult IdaSession::finish(RunResult& result, bool running,
   return result;
 }
 
-RootResponse IdaSession::handleRoot(double t, double tout, RunResult& result) {
-  ++result.statistics.rootEvents;
+RootResponse IdaSession::handleEvent(double t, double tout, RunResult& result, bool root,
+                                      bool forceRestart, const OutputCallback& output) {
   std::vector<int> found(system_.rootCount(), 0);
-  check(IDAGetRootInfo(ida_.get(), found.data()), "IDAGetRootInfo", t);
+  if (root) {
+    ++result.statistics.rootEvents;
+    check(IDAGetRootInfo(ida_.get(), found.data()), "IDAGetRootInfo", t);
+  }
+  // the row before the event carries the modes before it (a root that changes nothing leaves
+  // this one row)
+  const bool rows = options_.eventRows && output;
+  if (rows && !output(t, w(), wdot())) return RootResponse::kStop;
   RootResponse response = RootResponse::kContinue;
   try {
     response = system_.onRoot(t, found, w(), wdot());
   } catch (const std::exception& e) {
-    throw SolverError("onRoot failed at t = " + formatNumber(t) + ": " + e.what(), t);
+    throw SolverError("event at t = " + formatNumber(t) + ": " + e.what(), t);
   }
-  if (response == RootResponse::kReinitialise) {
+  if (response == RootResponse::kReinitialise || forceRestart) {
     // counters restart with IDAReInit: bank them first
     addStatistics(result.statistics);
     ++result.statistics.reinitialisations;
     const double toward = tooClose(tout, t) ? t + options_.outputInterval : tout;
     restart(t, toward, true);
+  }
+  if (rows && response == RootResponse::kReinitialise) {
+    if (!output(t, w(), wdot())) response = RootResponse::kStop;
+    eventRowTime_ = t;
   }
   return response;
 }

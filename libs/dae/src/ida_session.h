@@ -41,7 +41,10 @@ class IdaSession {
   RunResult runStepwise(const OutputCallback& output);
   RunResult finish(RunResult& result, bool running,
                    std::chrono::steady_clock::time_point started) const;
-  RootResponse handleRoot(double t, double tout, RunResult& result);
+  /// An event at t: a root (found from IDA), a mode due at an output time, or a changed input
+  /// (`forceRestart` restarts even when nothing discrete changed); reports the event rows when asked for.
+  RootResponse handleEvent(double t, double tout, RunResult& result, bool root, bool forceRestart,
+                           const OutputCallback& output);
   void addStatistics(SolverStatistics& total) const;
   void check(int flag, const char* call, double t);
   void checkSolve(int flag, const char* call, double t);
@@ -65,6 +68,7 @@ class IdaSession {
   MatrixHandle matrix_;
   LinearSolverHandle linearSolver_;
   IdaMemoryHandle ida_;
+  double eventRowTime_ = -1e300;  // the time of the last event rows [s]
 };
 
 }  // namespace bondsim::dae::detail

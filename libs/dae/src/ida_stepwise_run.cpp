@@ -3,6 +3,7 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -75,6 +76,7 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
       checkSolve(sampled, "IDAGetDky", tret);
     }
     // the grid times this step passed (one at the root itself comes after the root's restart)
+    bool rewound = false;
     while (running && k <= grid.count &&
            (grid.time(k) < tret || (!root && tooClose(grid.time(k), tret)))) {
       const double t = grid.time(k);
@@ -83,12 +85,22 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
       running = output ? output(t, wAt, wdotAt) : true;
       result.finalTime = t;
       ++k;
+      // an input changed by the output call holds from t on: the step past t is discarded
+      if (running && system_.takeInputChange()) {
+        std::copy(wAt.begin(), wAt.end(), w().begin());
+        std::copy(wdotAt.begin(), wdotAt.end(), wdot().begin());
+        handleEvent(t, k <= grid.count ? grid.time(k) : t, result, false, true, OutputCallback{});
+        restartedAt = t;
+        rewound = true;
+        break;
+      }
     }
     if (!running) break;
+    if (rewound) continue;
     advance(tret);
     if (root) {
       const double tout = k <= grid.count ? grid.time(k) : tret;
-      const RootResponse response = handleRoot(tret, tout, result);
+      const RootResponse response = handleEvent(tret, tout, result, true, false, output);
       if (response == RootResponse::kStop) running = false;
       if (response == RootResponse::kReinitialise) restartedAt = tret;
     }

@@ -3,6 +3,7 @@
 #include <bondsim/expr/jacobian.h>
 #include <bondsim/expr/operators.h>
 #include <bondsim/expr/parser.h>
+#include <bondsim/expr/printer.h>
 #include <bondsim/expr/simplify.h>
 #include <bondsim/expr/substitute.h>
 #include <bondsim/expr/tree_eval.h>
@@ -28,7 +29,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   const std::vector<Expr> outputs = compiler::resolveOutputs(model, sys);
   // discontinuities become held discrete states
   compiler::EventLowering lowering;
-  for (auto& eq : sys.equations) eq.residual = lowering.lower(eq.residual);
+  for (auto& eq : sys.equations) eq.residual = lowering.lower(eq.residual, eq.component);
   // the full flat system must be structurally regular
   {
     std::vector<Expr> residuals;
@@ -183,16 +184,35 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     if (!used[k]) continue;
     const auto& ev = lowering.events()[k];
     d.events.push_back({ev.kind, slots.at(ev.value), ev.low.empty() ? 0 : slots.at(ev.low),
-                        ev.high.empty() ? 0 : slots.at(ev.high), roots.size(), ev.roots,
-                        arguments.size()});
+                        ev.high.empty() ? 0 : slots.at(ev.high),
+                        ev.band.empty() ? 0 : slots.at(ev.band), roots.size(), ev.roots,
+                        arguments.size(), ev.text, ev.component});
     for (std::size_t r = 0; r < ev.roots; ++r) {
       roots.push_back(reduce(lowering.roots()[ev.firstRoot + r]));
     }
     arguments.push_back(reduce(ev.a));
     arguments.push_back(reduce(ev.b));
   }
+  // abs stays exact; its kinks in F are roots at which the solver restarts
+  for (const Expr& x : compiler::absArguments(residuals)) {
+    d.events.push_back({compiler::EventKind::Kink, 0, 0, 0, 0, roots.size(), 1, arguments.size(),
+                        "abs(" + expr::toString(x) + ")", ""});
+    roots.push_back(x);
+    arguments.push_back(x);
+    arguments.push_back(Expr::constant(0.0));
+  }
   d.roots = expr::compile(roots, slots);
   d.arguments = expr::compile(arguments, slots);
+  // a changed ipc value must restart the solver where F or an event reads it
+  {
+    std::set<std::string> read;
+    for (const auto* list : {&residuals, &roots, &arguments}) {
+      for (const Expr& e : *list) {
+        for (auto& v : expr::freeVariables(e)) read.insert(std::move(v));
+      }
+    }
+    for (const auto& name : sys.externals) d.externalRestarts.push_back(read.count(name) > 0);
+  }
 
   // states fixed by an algebraic equation alone (e.g. a differentiator's helper)
   std::vector<Expr> starts;
@@ -211,15 +231,35 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   d.startValues = expr::compile(starts, slots);
 
-  // channels and outputs
+  // channels and outputs see the modes the integration holds; an operation that the solved
+  // equations do not hold is evaluated directly
+  expr::Substitution unheld;
+  {
+    std::vector<Expr> seen;
+    for (const auto& c : sys.channels) seen.push_back(lowering.lower(c.value, c.shortName));
+    for (const Expr& e : outputs) seen.push_back(lowering.lower(e));
+    const expr::Substitution all = compiler::directValues(lowering.events(), reduce);
+    for (std::size_t k = 0; k < lowering.events().size(); ++k) {
+      if (k < used.size() && used[k]) continue;
+      const auto& ev = lowering.events()[k];
+      unheld.emplace(ev.value, all.at(ev.value));
+    }
+  }
+  const auto heldValue = [&](const Expr& e) {
+    const Expr lowered = part.explicitLowered.empty()
+                             ? reduce(lowering.lower(e))
+                             : expr::simplify(expr::substitute(reduce(lowering.lower(e)),
+                                                               part.explicitLowered));
+    return unheld.empty() ? lowered : expr::simplify(expr::substitute(lowered, unheld));
+  };
   std::vector<Expr> channelValues, outputValues;
   for (const auto& c : sys.channels) {
     d.channelNames.push_back(c.shortName);
-    channelValues.push_back(unlower(explicitValue(reduce(c.value))));
+    channelValues.push_back(heldValue(c.value));
   }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     d.outputNames.push_back(model.outputs[i].name);
-    outputValues.push_back(unlower(explicitValue(reduce(outputs[i]))));
+    outputValues.push_back(heldValue(outputs[i]));
   }
   d.channels = expr::compile(channelValues, slots);
   d.outputs = expr::compile(outputValues, slots);

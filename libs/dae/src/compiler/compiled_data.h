@@ -18,9 +18,12 @@ struct CompiledEvent {
   std::size_t value;      ///< slot of the held value
   std::size_t low = 0;    ///< Mod: slot of the lower sector bound
   std::size_t high = 0;   ///< Mod: slot of the upper sector bound
+  std::size_t band = 0;   ///< sign and relations: slot of the band h around g = 0
   std::size_t firstRoot;  ///< first root function
   std::size_t roots;      ///< number of root functions
   std::size_t argument;   ///< index of a in the argument tape (b follows)
+  std::string text;       ///< the operation as written, e.g. "v > 0"
+  std::string component;  ///< the component whose equation holds it
 };
 
 /// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc,
@@ -39,6 +42,7 @@ struct CompiledData {
   std::size_t discreteCount = 0;               ///< number of discrete slots
   std::size_t externalBase = 0;                ///< first ipc slot
   std::vector<std::string> externalNames;      ///< ipc output signals
+  std::vector<bool> externalRestarts;          ///< per ipc signal: F or an event reads it
   std::size_t quadratureBase = 0;              ///< first quadrature slot
   std::vector<std::string> quadratureNames;    ///< integrators with error-control off, apart
   std::vector<double> quadratureInitial;       ///< their start values

@@ -1,9 +1,11 @@
 #include "event_lowering.h"
 
 #include <bondsim/expr/operators.h>
+#include <bondsim/expr/printer.h>
 #include <bondsim/expr/simplify.h>
 #include <bondsim/expr/substitute.h>
 
+#include <algorithm>
 #include <unordered_set>
 
 namespace bondsim::dae::compiler {
@@ -19,13 +21,36 @@ bool isConstantTree(const Expr& e) {
 
 }  // namespace
 
+bool isSwitchKind(EventKind kind) {
+  return kind != EventKind::Mod && kind != EventKind::Floor && kind != EventKind::Kink;
+}
+
+std::vector<Expr> absArguments(const std::vector<Expr>& residuals) {
+  std::vector<Expr> found;
+  std::unordered_set<const void*> seen;
+  std::vector<Expr> stack(residuals.begin(), residuals.end());
+  while (!stack.empty()) {
+    const Expr e = stack.back();
+    stack.pop_back();
+    if (e.args().empty() || !seen.insert(e.id()).second) continue;
+    if (e.op() == Op::Abs && !isConstantTree(e.arg(0)) &&
+        std::find(found.begin(), found.end(), e.arg(0)) == found.end()) {
+      found.push_back(e.arg(0));
+    }
+    for (const Expr& a : e.args()) stack.push_back(a);
+  }
+  return found;
+}
+
 std::string EventLowering::newSlot() {
   slots_.push_back("event:" + std::to_string(slots_.size()));
   return slots_.back();
 }
 
-Expr EventLowering::makeEvent(EventKind kind, const Expr& a, const Expr& b) {
-  DiscreteEvent ev{kind, a, b, newSlot(), "", "", roots_.size(), 1};
+Expr EventLowering::makeEvent(EventKind kind, const Expr& a, const Expr& b, const Expr& original,
+                             const std::string& component) {
+  DiscreteEvent ev{kind, a, b, newSlot(), "", "", "", expr::toString(original), component,
+                   roots_.size(), 2};
   const Expr v = Expr::variable(ev.value);
   switch (kind) {
     case EventKind::Mod:
@@ -33,33 +58,33 @@ Expr EventLowering::makeEvent(EventKind kind, const Expr& a, const Expr& b) {
       ev.high = newSlot();
       roots_.push_back(a - b * Expr::variable(ev.low));
       roots_.push_back(a - b * Expr::variable(ev.high));
-      ev.roots = 2;
       break;
     case EventKind::Floor:
       roots_.push_back(a - v);
       roots_.push_back(a - (v + 1.0));
-      ev.roots = 2;
       break;
-    case EventKind::Sign:
-      roots_.push_back(a);
+    default: {
+      // g - h and g + h: both g while h = 0; a band around g = 0 while g sticks there
+      ev.band = newSlot();
+      const Expr g = kind == EventKind::Sign ? a : a - b;
+      roots_.push_back(g - Expr::variable(ev.band));
+      roots_.push_back(g + Expr::variable(ev.band));
       break;
-    case EventKind::Less:
-    case EventKind::Greater:
-      roots_.push_back(a - b);
-      break;
+    }
   }
   events_.push_back(ev);
   return v;
 }
 
-Expr EventLowering::lower(const Expr& e) {
+Expr EventLowering::lower(const Expr& e, const std::string& component) {
+  component_ = component;
   if (e.args().empty()) return e;
   auto hit = memo_.find(e.id());
   if (hit != memo_.end()) return hit->second.second;
   std::vector<Expr> args;
-  for (const Expr& a : e.args()) args.push_back(lower(a));
+  for (const Expr& a : e.args()) args.push_back(lower(a, component));
   const Op op = e.op();
-  const bool discontinuous = op == Op::Mod || op == Op::Floor || op == Op::Sign || op == Op::Abs ||
+  const bool discontinuous = op == Op::Mod || op == Op::Floor || op == Op::Sign ||
                              op == Op::Lt || op == Op::Le || op == Op::Gt || op == Op::Ge ||
                              op == Op::Min || op == Op::Max;
   Expr result = Expr::make(op, args);
@@ -77,32 +102,36 @@ Expr EventLowering::lower(const Expr& e) {
     if (!found) {
       const Expr& a = args[0];
       const Expr b = args.size() > 1 ? args[1] : Expr::constant(0.0);
+      const auto event = [&](EventKind kind) {
+        return makeEvent(kind, a, b, result, component_);
+      };
       switch (op) {
         case Op::Mod:
-          replacement = a - b * makeEvent(EventKind::Mod, a, b);
+          replacement = a - b * event(EventKind::Mod);
           break;
         case Op::Floor:
-          replacement = makeEvent(EventKind::Floor, a, b);
+          replacement = event(EventKind::Floor);
           break;
         case Op::Sign:
-          replacement = makeEvent(EventKind::Sign, a, b);
-          break;
-        case Op::Abs:
-          replacement = makeEvent(EventKind::Sign, a, b) * a;
+          replacement = event(EventKind::Sign);
           break;
         case Op::Lt:
+          replacement = event(EventKind::Less);
+          break;
         case Op::Le:
-          replacement = makeEvent(EventKind::Less, a, b);
+          replacement = event(EventKind::LessEqual);
           break;
         case Op::Gt:
+          replacement = event(EventKind::Greater);
+          break;
         case Op::Ge:
-          replacement = makeEvent(EventKind::Greater, a, b);
+          replacement = event(EventKind::GreaterEqual);
           break;
         case Op::Min:
-          replacement = expr::apply(Op::Cond, {makeEvent(EventKind::Less, a, b), a, b});
+          replacement = expr::apply(Op::Cond, {event(EventKind::Less), a, b});
           break;
         default:  // Max
-          replacement = expr::apply(Op::Cond, {makeEvent(EventKind::Greater, a, b), a, b});
+          replacement = expr::apply(Op::Cond, {event(EventKind::Greater), a, b});
           break;
       }
       made_.emplace_back(result, replacement);
@@ -126,7 +155,9 @@ std::vector<bool> eventsUsedBy(const std::vector<DiscreteEvent>& events,
   // an event's arguments only use earlier events: one backward pass closes the set
   for (std::size_t k = events.size(); k-- > 0;) {
     const DiscreteEvent& ev = events[k];
-    if (!names.count(ev.value) && !names.count(ev.low) && !names.count(ev.high)) continue;
+    if (!names.count(ev.value) && !names.count(ev.low) && !names.count(ev.high) &&
+        !names.count(ev.band))
+      continue;
     used[k] = true;
     for (const Expr& arg : {reduce(ev.a), reduce(ev.b)}) {
       for (auto& v : expr::freeVariables(arg)) names.insert(std::move(v));
@@ -159,8 +190,17 @@ expr::Substitution directValues(const std::vector<DiscreteEvent>& events,
       case EventKind::Less:
         value = expr::apply(Op::Lt, {a, b});
         break;
+      case EventKind::LessEqual:
+        value = expr::apply(Op::Le, {a, b});
+        break;
       case EventKind::Greater:
         value = expr::apply(Op::Gt, {a, b});
+        break;
+      case EventKind::GreaterEqual:
+        value = expr::apply(Op::Ge, {a, b});
+        break;
+      case EventKind::Kink:
+        value = Expr::constant(0.0);
         break;
     }
     direct.emplace(ev.value, value);

@@ -15,12 +15,19 @@ namespace bondsim::dae::compiler {
 
 /// What a discrete state holds.
 enum class EventKind {
-  Mod,      ///< sector k of mod(a, b) = a - b k (C fmod: k = trunc(a/b)); bounds lo, hi
-  Floor,    ///< k = floor(a)
-  Sign,     ///< s = sign(a), held as +1 / -1
-  Less,     ///< d = (a < b) as 0 / 1
-  Greater,  ///< d = (a > b) as 0 / 1
+  Mod,           ///< sector k of mod(a, b) = a - b k (C fmod: k = trunc(a/b)); bounds lo, hi
+  Floor,         ///< k = floor(a)
+  Sign,          ///< s = sign(a), held as +1 / 0 / -1 (0 while a stays at zero)
+  Less,          ///< d = (a < b) as 0 / 1
+  LessEqual,     ///< d = (a <= b) as 0 / 1
+  Greater,       ///< d = (a > b) as 0 / 1
+  GreaterEqual,  ///< d = (a >= b) as 0 / 1
+  Kink,          ///< abs(a) in F: no held value, one root a at which the solver restarts
 };
+
+/// True for the kinds whose mode follows the sign of one switching function g (sign: g = a;
+/// relations: g = a - b); their two roots are g - h and g + h with h the held band.
+bool isSwitchKind(EventKind kind);
 
 /// One discrete state with its arguments and root functions.
 struct DiscreteEvent {
@@ -30,9 +37,15 @@ struct DiscreteEvent {
   std::string value;      ///< slot name of the held value
   std::string low;        ///< Mod only: slot name of the sector's lower bound (in units of b)
   std::string high;       ///< Mod only: slot name of the upper bound
+  std::string band;       ///< sign and relations: slot name of the band h (0 unless g sticks at 0)
+  std::string text;       ///< the operation as written, e.g. "v > 0", for messages
+  std::string component;  ///< the component whose equation made it first
   std::size_t firstRoot;  ///< index of its first root function
-  std::size_t roots;      ///< number of root functions (2 for Mod and Floor, else 1)
+  std::size_t roots;      ///< number of root functions (2 each)
 };
+
+/// The distinct non-constant arguments x of abs(x) in `residuals` (each a kink root).
+std::vector<expr::Expr> absArguments(const std::vector<expr::Expr>& residuals);
 
 /// Each event's held value as the direct expression it stands for (mod's k = trunc(a/b),
 /// floor(a), sign(a), a < b, a > b), nested events resolved; `reduce` is applied to a and b.
@@ -45,11 +58,12 @@ std::vector<bool> eventsUsedBy(const std::vector<DiscreteEvent>& events,
                                const std::function<expr::Expr(const expr::Expr&)>& reduce);
 
 /// Rewrites expressions, replacing each non-constant discontinuous operation by a held
-/// discrete value; equal operations share one event.
+/// discrete value; equal operations share one event. abs(a) stays as it is: it is continuous,
+/// and evaluated exactly it never leaves the domain of sqrt or log on either side of a = 0.
 class EventLowering {
  public:
-  /// e with every discontinuity replaced.
-  expr::Expr lower(const expr::Expr& e);
+  /// e with every discontinuity replaced; new events are attributed to `component`.
+  expr::Expr lower(const expr::Expr& e, const std::string& component = "");
   /// The events made so far.
   const std::vector<DiscreteEvent>& events() const { return events_; }
   /// The root functions, in event order.
@@ -58,7 +72,8 @@ class EventLowering {
   const std::vector<std::string>& slots() const { return slots_; }
 
  private:
-  expr::Expr makeEvent(EventKind kind, const expr::Expr& a, const expr::Expr& b);
+  expr::Expr makeEvent(EventKind kind, const expr::Expr& a, const expr::Expr& b,
+                       const expr::Expr& original, const std::string& component);
   std::string newSlot();
 
   std::vector<DiscreteEvent> events_;
@@ -66,6 +81,7 @@ class EventLowering {
   std::vector<std::string> slots_;
   std::unordered_map<const void*, std::pair<expr::Expr, expr::Expr>>
       memo_;                                             // node -> (node, result)
+  std::string component_;                                // of the expression being lowered
   std::vector<std::pair<expr::Expr, expr::Expr>> made_;  // original op node -> replacement
 };
 

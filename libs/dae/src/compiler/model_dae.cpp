@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "algebraic_start.h"
 #include "compiled_data.h"
+#include "event_modes.h"
+#include "../number_format.h"
 
 namespace bondsim::dae {
 
@@ -18,6 +21,8 @@ void modBounds(double k, double& low, double& high) {
   low = k > 0 ? k : (k < 0 ? k - 1.0 : -1.0);
   high = k > 0 ? k + 1.0 : (k < 0 ? k : 1.0);
 }
+
+constexpr int kMaxEventsAtOneInstant = 100;
 
 }  // namespace
 
@@ -66,6 +71,13 @@ void ModelDae::setQuadratures(std::span<const double> q) {
 
 void ModelDae::resetDiscreteState() {
   events_ = 0;
+  burst_ = 0;
+  lastEventTime_ = -std::numeric_limits<double>::infinity();
+  inputChanged_ = false;
+  // modes start undecided (0) and get their values in initialValues
+  const auto& d = model_.data();
+  std::fill(slots_.begin() + static_cast<long>(d.discreteBase),
+            slots_.begin() + static_cast<long>(d.discreteBase + d.discreteCount), 0.0);
 }
 
 void ModelDae::setStartTime(double t0) {
@@ -85,34 +97,110 @@ void ModelDae::load(double t, std::span<const double> w, std::span<const double>
   slots_[d.timeSlot] = t;
 }
 
-void ModelDae::initialiseDiscrete(std::span<const double> w) const {
+void ModelDae::sample(double t, std::span<const double> w, std::span<const double> wdot,
+                      compiler::SwitchSample& s) const {
   const auto& d = model_.data();
-  std::vector<double> zero(d.n, 0.0);
-  load(startTime_, w, zero);
-  run(d.arguments, Tape::kArguments, std::span<double>(scratch_.data(), d.arguments.outputCount()));
-  for (const auto& ev : d.events) {
-    const double a = scratch_[ev.argument];
-    const double b = scratch_[ev.argument + 1];
-    double& v = slots_[ev.value];
-    switch (ev.kind) {
-      case EventKind::Mod:
-        v = b != 0.0 ? std::trunc(a / b) : 0.0;
-        modBounds(v, slots_[ev.low], slots_[ev.high]);
-        break;
-      case EventKind::Floor:
-        v = std::floor(a);
-        break;
-      case EventKind::Sign:
-        v = a >= 0.0 ? 1.0 : -1.0;
-        break;
-      case EventKind::Less:
-        v = a < b ? 1.0 : 0.0;
-        break;
-      case EventKind::Greater:
-        v = a > b ? 1.0 : 0.0;
-        break;
+  const std::size_t m = d.arguments.outputCount();
+  const std::span<double> out(scratch_.data(), m);
+  s.a.assign(d.events.size(), 0.0);
+  s.b.assign(d.events.size(), 0.0);
+  s.aDot.assign(d.events.size(), 0.0);
+  s.bDot.assign(d.events.size(), 0.0);
+  load(t, w, wdot);
+  run(d.arguments, Tape::kArguments, out);
+  for (std::size_t k = 0; k < d.events.size(); ++k) {
+    s.a[k] = out[d.events[k].argument];
+    s.b[k] = out[d.events[k].argument + 1];
+  }
+  // rates along (w, w') by central differences in time
+  const double step = 1e-7 * std::max(1.0, std::abs(t));
+  std::vector<double> moved(w.begin(), w.end());
+  for (const double sense : {1.0, -1.0}) {
+    for (std::size_t i = 0; i < w.size(); ++i) moved[i] = w[i] + sense * step * wdot[i];
+    load(t + sense * step, moved, wdot);
+    run(d.arguments, Tape::kArguments, out);
+    for (std::size_t k = 0; k < d.events.size(); ++k) {
+      s.aDot[k] += sense * out[d.events[k].argument] / (2.0 * step);
+      s.bDot[k] += sense * out[d.events[k].argument + 1] / (2.0 * step);
     }
   }
+}
+
+std::string ModelDae::describeEvent(std::size_t k) const {
+  const auto& ev = model_.data().events[k];
+  return "'" + ev.text + "'" + (ev.component.empty() ? "" : " of component '" + ev.component + "'");
+}
+
+bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot,
+                           bool start) const {
+  const auto& d = model_.data();
+  constexpr int kMaxIterations = 32;
+  bool changedAny = false;
+  std::vector<bool> triedZero(d.events.size(), false);
+  std::vector<std::vector<double>> history;
+  const auto modes = [&] {
+    std::vector<double> v;
+    for (const auto& ev : d.events) v.push_back(slots_[ev.value]);
+    return v;
+  };
+  history.push_back(modes());
+  compiler::SwitchSample s;
+  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+    // consistent algebraic values and rates for the modes held now (kept as they are when the
+    // algebraic block is not regular)
+    compiler::solveAlgebraicStart(*this, t, d.states, w, wdot);
+    sample(t, w, wdot, s);
+    bool changed = false;
+    for (std::size_t k = 0; k < d.events.size(); ++k) {
+      const auto& ev = d.events[k];
+      double& v = slots_[ev.value];
+      const double before = v;
+      if (!compiler::isSwitchKind(ev.kind)) {
+        if (!start || ev.kind == EventKind::Kink) continue;
+        v = compiler::rightLimitSector(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k]);
+        if (ev.kind == EventKind::Mod) modBounds(v, slots_[ev.low], slots_[ev.high]);
+        changed = changed || v != before;
+        continue;
+      }
+      double& band = slots_[ev.band];
+      bool sticks = false;
+      v = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k], band, sticks);
+      const double newBand = sticks ? compiler::stickingBand(s.a[k], s.b[k]) : 0.0;
+      if (v != before || (newBand == 0.0) != (band == 0.0)) changed = true;
+      band = newBand;
+    }
+    if (!changed) return changedAny;
+    changedAny = true;
+    std::vector<double> now = modes();
+    if (std::find(history.begin(), history.end(), now) == history.end()) {
+      history.push_back(std::move(now));
+      continue;
+    }
+    // a cycle: a sign that flips both ways may stay at zero; anything else chatters
+    bool resolved = false;
+    std::string chattering;
+    for (std::size_t k = 0; k < d.events.size(); ++k) {
+      const auto& ev = d.events[k];
+      if (history.back()[k] == now[k] && history.size() > 1 &&
+          history[history.size() - 2][k] == now[k])
+        continue;
+      if (ev.kind == EventKind::Sign && !triedZero[k]) {
+        triedZero[k] = true;
+        slots_[ev.value] = 0.0;
+        resolved = true;
+      } else if (chattering.empty()) {
+        chattering = describeEvent(k);
+      }
+    }
+    if (!resolved) {
+      throw std::runtime_error("the mode of " + chattering +
+                               " chatters: neither branch is consistent with the motion it gives"
+                               " (a sliding mode the model does not describe)");
+    }
+    history.push_back(modes());
+  }
+  throw std::runtime_error("event iteration did not settle within " +
+                           std::to_string(kMaxIterations) + " rounds");
 }
 
 void ModelDae::initialValues(std::span<double> w, std::span<double> wdot) const {
@@ -129,16 +217,15 @@ void ModelDae::initialValues(std::span<double> w, std::span<double> wdot) const 
         std::span<double>(scratch_.data(), d.startValues.outputCount()));
     for (std::size_t i = 0; i < d.startTargets.size(); ++i) w[d.startTargets[i]] = scratch_[i];
   }
-  // consistent algebraic values, with the held branches chosen from them
-  initialiseDiscrete(w);
-  for (int round = 0; round < 3; ++round) {
-    if (!compiler::solveAlgebraicStart(*this, startTime_, d.states, w, wdot)) break;
-    const std::vector<double> held(
-        slots_.begin() + static_cast<long>(d.discreteBase),
-        slots_.begin() + static_cast<long>(d.discreteBase + d.discreteCount));
-    initialiseDiscrete(w);
-    if (std::equal(held.begin(), held.end(), slots_.begin() + static_cast<long>(d.discreteBase)))
-      break;
+  // consistent algebraic values, with every mode chosen from them (right limits at t0)
+  const auto& events = d.events;
+  for (const auto& ev : events) {
+    if (ev.kind == EventKind::Mod) modBounds(slots_[ev.value], slots_[ev.low], slots_[ev.high]);
+  }
+  if (events.empty()) {
+    compiler::solveAlgebraicStart(*this, startTime_, d.states, w, wdot);
+  } else {
+    settleModes(startTime_, w, wdot, true);
   }
 }
 
@@ -181,10 +268,19 @@ RootResponse ModelDae::onRoot(double t, std::span<const int> found, std::span<do
   load(t, w, wdot);
   run(d.arguments, Tape::kArguments, std::span<double>(scratch_.data(), d.arguments.outputCount()));
   bool changed = false;
+  bool switches = false;
   for (const auto& ev : d.events) {
+    if (compiler::isSwitchKind(ev.kind)) {
+      switches = true;
+      continue;
+    }
     const int first = found[ev.firstRoot];
     const int second = ev.roots > 1 ? found[ev.firstRoot + 1] : 0;
     if (first == 0 && second == 0) continue;
+    if (ev.kind == EventKind::Kink) {
+      changed = true;  // nothing held: restart the BDF history at the kink
+      continue;
+    }
     double& v = slots_[ev.value];
     const double before = v;
     // a sector is left downward through its lower root, upward through its upper one; a root
@@ -193,31 +289,56 @@ RootResponse ModelDae::onRoot(double t, std::span<const int> found, std::span<do
         ev.kind == EventKind::Mod && scratch_[ev.argument + 1] < 0 ? -1.0 : 1.0;
     const bool down = first != 0 && first * direction < 0;
     const bool up = second != 0 && second * direction > 0;
-    switch (ev.kind) {
-      case EventKind::Mod:
-        if (down) v = std::trunc(slots_[ev.low] - 0.5);
-        if (up) v = std::trunc(slots_[ev.high] + 0.5);
-        modBounds(v, slots_[ev.low], slots_[ev.high]);
-        break;
-      case EventKind::Floor:
-        if (down) v -= 1.0;
-        if (up) v += 1.0;
-        break;
-      case EventKind::Sign:
-        v = first > 0 ? 1.0 : -1.0;
-        break;
-      case EventKind::Less:
-        v = first < 0 ? 1.0 : 0.0;
-        break;
-      case EventKind::Greater:
-        v = first > 0 ? 1.0 : 0.0;
-        break;
+    if (ev.kind == EventKind::Mod) {
+      if (down) v = std::trunc(slots_[ev.low] - 0.5);
+      if (up) v = std::trunc(slots_[ev.high] + 0.5);
+      modBounds(v, slots_[ev.low], slots_[ev.high]);
+    } else {
+      if (down) v -= 1.0;
+      if (up) v += 1.0;
     }
     changed = changed || v != before;
   }
+  // sign and relations: event iteration from the values at t, right limits on the boundary
+  if (switches) changed = settleModes(t, w, wdot, false) || changed;
   if (!changed) return RootResponse::kContinue;
   ++events_;
+  // many events at one instant: chattering
+  if (t - lastEventTime_ <= 1e-9 * std::max(1.0, std::abs(t))) {
+    if (++burst_ > kMaxEventsAtOneInstant) {
+      throw std::runtime_error(std::to_string(burst_) + " events within " +
+                               detail::formatNumber(1e-9 * std::max(1.0, std::abs(t))) +
+                               " s at t = " + detail::formatNumber(t) + " s: the model chatters");
+    }
+  } else {
+    burst_ = 0;
+  }
+  lastEventTime_ = t;
   return RootResponse::kReinitialise;
+}
+
+bool ModelDae::eventDue(double t, std::span<const double> w, std::span<const double> wdot) const {
+  const auto& d = model_.data();
+  bool any = false;
+  for (const auto& ev : d.events) any = any || compiler::isSwitchKind(ev.kind);
+  if (!any) return false;
+  compiler::SwitchSample s;
+  sample(t, w, wdot, s);
+  for (std::size_t k = 0; k < d.events.size(); ++k) {
+    const auto& ev = d.events[k];
+    if (!compiler::isSwitchKind(ev.kind)) continue;
+    bool sticks = false;
+    const double mode = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k],
+                                                 slots_[ev.band], sticks);
+    if (mode != slots_[ev.value]) return true;
+  }
+  return false;
+}
+
+bool ModelDae::takeInputChange() {
+  const bool changed = inputChanged_;
+  inputChanged_ = false;
+  return changed;
 }
 
 void ModelDae::channels(double t, std::span<const double> w, std::span<const double> wdot,
@@ -242,7 +363,9 @@ const std::string& ModelDae::externalInputName(std::size_t i) const {
 
 void ModelDae::setExternalInput(std::size_t i, double value) {
   if (i >= externalInputCount()) throw std::out_of_range("no ipc input " + std::to_string(i));
-  slots_[model_.data().externalBase + i] = value;
+  double& slot = slots_[model_.data().externalBase + i];
+  if (slot != value && model_.data().externalRestarts[i]) inputChanged_ = true;
+  slot = value;
 }
 
 }  // namespace bondsim::dae

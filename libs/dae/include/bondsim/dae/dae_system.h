@@ -88,6 +88,15 @@ class DaeSystem {
   /// May change discrete state and w / w' (e.g. a sector index or a velocity jump).
   virtual RootResponse onRoot(double t, std::span<const int> found, std::span<double> w,
                               std::span<double> wdot);
+
+  /// At an output time t: true if a discrete state is due to change there although no root
+  /// reported it (a switching function that sat on zero); the solver then calls onRoot with
+  /// every found[i] = 0 and restarts at t before it reports the row. Default: false.
+  virtual bool eventDue(double t, std::span<const double> w, std::span<const double> wdot) const;
+
+  /// After an output call: true once if an input the system holds was changed (e.g. a viewer's
+  /// reply); the solver then restarts at that output time with consistent values. Default false.
+  virtual bool takeInputChange() { return false; }
 };
 
 }  // namespace bondsim::dae

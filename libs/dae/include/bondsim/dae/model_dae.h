@@ -13,6 +13,10 @@ namespace bondsim::expr {
 class Program;
 }
 
+namespace bondsim::dae::compiler {
+struct SwitchSample;
+}
+
 namespace bondsim::dae {
 
 /// The runtime half of a CompiledModel: a DaeSystem holding the discrete states of the events
@@ -41,7 +45,7 @@ class ModelDae : public DaeSystem {
   /// Clears the event counter (the held values are set by initialValues).
   void resetDiscreteState() override;
   /// States at their initial values, algebraic unknowns solved by Newton where the algebraic
-  /// block is regular, held branches chosen from those values.
+  /// block is regular, every mode settled from those values (right limits at the start time).
   void initialValues(std::span<double> w, std::span<double> wdot) const override;
   /// The compiled residual tape.
   void residual(double t, std::span<const double> w, std::span<const double> wdot,
@@ -62,9 +66,15 @@ class ModelDae : public DaeSystem {
   /// The compiled root tape.
   void roots(double t, std::span<const double> w, std::span<const double> wdot,
              std::span<double> g) const override;
-  /// Switches the held value whose root fired (in the leaving direction); kReinitialise if any.
+  /// Switches the sectors whose roots fired, then settles the sign and relation modes by event
+  /// iteration; kReinitialise if anything changed. Throws std::runtime_error naming the
+  /// relation and its component when a mode chatters.
   RootResponse onRoot(double t, std::span<const int> found, std::span<double> w,
                       std::span<double> wdot) override;
+  /// True if a held sign or relation mode differs from its right limit at (t, w, w').
+  bool eventDue(double t, std::span<const double> w, std::span<const double> wdot) const override;
+  /// True once after setExternalInput changed a value.
+  bool takeInputChange() override;
 
   /// Display channel values (channelNames order) at (t, w, w').
   void channels(double t, std::span<const double> w, std::span<const double> wdot,
@@ -76,7 +86,7 @@ class ModelDae : public DaeSystem {
   std::size_t externalInputCount() const;
   /// Name of ipc output signal i, e.g. "Pipe.y".
   const std::string& externalInputName(std::size_t i) const;
-  /// Sets ipc output signal i (held until changed; the caller restarts the solver).
+  /// Sets ipc output signal i, held until changed; a change makes the solver restart there.
   void setExternalInput(std::size_t i, double value);
   /// The start time initialValues() evaluates at (default 0) [s].
   void setStartTime(double t0);
@@ -97,7 +107,10 @@ class ModelDae : public DaeSystem {
   };
   void run(const expr::Program& program, Tape tape, std::span<double> out) const;
   void load(double t, std::span<const double> w, std::span<const double> wdot) const;
-  void initialiseDiscrete(std::span<const double> w) const;
+  void sample(double t, std::span<const double> w, std::span<const double> wdot,
+              compiler::SwitchSample& s) const;
+  bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start) const;
+  std::string describeEvent(std::size_t k) const;
 
   const CompiledModel& model_;
   mutable std::vector<double> slots_;
@@ -105,6 +118,9 @@ class ModelDae : public DaeSystem {
   mutable std::array<std::vector<double>, static_cast<std::size_t>(Tape::kCount)> workspaces_;
   double startTime_ = 0.0;
   long events_ = 0;
+  int burst_ = 0;                 // events at one instant in a row
+  double lastEventTime_ = -1e300;  // [s]
+  bool inputChanged_ = false;
 };
 
 }  // namespace bondsim::dae

@@ -26,6 +26,8 @@ struct SolverOptions {
   int maxOrder = 5;                                          ///< largest BDF order, 1..5
   long maxStepsPerOutput = 5000;               ///< internal steps allowed between two outputs
   bool computeConsistentInitialValues = true;  ///< IDACalcIC(IDA_YA_YDP_INIT) at the start
+  /// Also report a row just before and one just after each event, both at the event time.
+  bool eventRows = false;
 
   /// Throws SolverError if a value is out of range (the message names the field).
   void validate() const;
