@@ -4,3 +4,9 @@ bondsim_add_gtest(robotino_model_test
   SOURCES robotino_test.cpp modulated_element_test.cpp dependent_inertia_test.cpp robotino_run.cpp
   LIBS bondsim::dae bondsim::bondgraph
   LABELS unit)
+
+# the hybrid examples (models/examples/hybrid) against closed forms and independent references
+bondsim_add_gtest(hybrid_examples_test
+  SOURCES hybrid_examples_test.cpp
+  LIBS bondsim::dae bondsim::bondgraph
+  LABELS unit)

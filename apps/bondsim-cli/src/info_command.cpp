@@ -65,6 +65,13 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
         << ", \"component\": " << jsonString(s.component)
         << ", \"initial\": " << formatCsvNumber(s.initialValue) << "}";
   }
+  out << "\n  ],\n  \"start_guesses\": [";
+  for (size_t i = 0; i < info.startGuesses.size(); ++i) {
+    const auto& s = info.startGuesses[i];
+    out << (i ? "," : "") << "\n    {\"name\": " << jsonString(s.name)
+        << ", \"component\": " << jsonString(s.component)
+        << ", \"guess\": " << formatCsvNumber(s.initialValue) << "}";
+  }
   out << "\n  ],\n  \"channels\": " << jsonList(info.channels)
       << ",\n  \"outputs\": " << jsonList(info.outputs) << ",\n  \"parameters\": [";
   for (size_t i = 0; i < info.parameters.size(); ++i) {
@@ -89,6 +96,11 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";
+  }
+  if (!info.startGuesses.empty()) {
+    out << "start guesses (" << info.startGuesses.size() << "):\n";
+    for (const auto& s : info.startGuesses)
+      out << "  " << s.name << " ~ " << formatCsvNumber(s.initialValue) << "\n";
   }
   out << "channels (" << info.channels.size() << "):\n";
   for (const auto& c : info.channels) out << "  " << c << "\n";

@@ -52,6 +52,25 @@ ParameterDialog::ParameterDialog(const bondgraph::Component& c, QWidget* parent)
     layout->addWidget(props);
   else
     delete props;
+  // start guesses of the algebraic unknowns (Newton's first guess at the start time)
+  std::vector<std::string> starts = bondgraph::startPropertyNames(c.kind);
+  if (c.kind == ElementKind::Function) {
+    for (const auto& n : names) starts.push_back(n + "_start");
+  }
+  if (!starts.empty()) {
+    auto* box = new QGroupBox(tr("Start guesses (algebraic unknowns, optional)"));
+    auto* startForm = new QFormLayout(box);
+    for (const auto& n : starts) {
+      const std::string* value = c.property(n);
+      auto* edit = new QLineEdit(value != nullptr ? QString::fromStdString(*value) : QString());
+      edit->setObjectName(QString::fromStdString("property_" + n));
+      edit->setPlaceholderText(tr("0"));
+      startForm->addRow(QString::fromStdString(n), edit);
+      properties_.push_back({QString::fromStdString(n), edit, true});
+      connect(edit, &QLineEdit::textChanged, this, &ParameterDialog::validate);
+    }
+    layout->addWidget(box);
+  }
   auto* params = new QGroupBox(tr("Parameters (name, value, units)"));
   parameterForm_ = new QFormLayout(params);
   for (const auto& p : c.parameters) addParameterRow(p);

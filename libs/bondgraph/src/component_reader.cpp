@@ -31,10 +31,17 @@ std::optional<std::string> portKindProblem(ElementKind kind, PortKind port) {
 
 // the properties a component may have: a function has one per output port
 std::vector<std::string> allowedProperties(const Component& c) {
-  if (c.kind != ElementKind::Function) return propertyNames(c.kind);
   std::vector<std::string> names;
+  if (c.kind != ElementKind::Function) {
+    names = propertyNames(c.kind);
+    for (auto& s : startPropertyNames(c.kind)) names.push_back(std::move(s));
+    return names;
+  }
   for (const Port& p : c.ports) {
     if (p.spec.kind == PortKind::SignalOut) names.push_back(p.spec.name);
+  }
+  for (const Port& p : c.ports) {
+    if (p.spec.kind == PortKind::SignalOut) names.push_back(p.spec.name + "_start");
   }
   return names;
 }

@@ -99,6 +99,29 @@ bool isTextProperty(std::string_view name) {
          name == "error-control";
 }
 
+std::vector<std::string> startPropertyNames(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::SE:
+    case ElementKind::SF:
+    case ElementKind::C:
+    case ElementKind::I:
+    case ElementKind::R:
+      return {"e_start", "f_start"};
+    case ElementKind::TF:
+    case ElementKind::GY:
+      return {"e1_start", "f1_start", "e2_start", "f2_start"};
+    case ElementKind::ZeroJunction:
+      return {"e_start"};
+    case ElementKind::OneJunction:
+      return {"f_start"};
+    case ElementKind::Input:
+    case ElementKind::Gain:
+      return {"y_start"};
+    default:
+      return {};
+  }
+}
+
 std::vector<std::string> propertyNames(ElementKind kind) {
   switch (kind) {
     case ElementKind::SE:

@@ -59,6 +59,25 @@ void algebraicBlock(const DaeSystem& system, double t, std::size_t states,
   }
 }
 
+// d F_i / d x'_i for the first `states` rows: the diagonal of dF/dw + cj dF/dw' at cj = 1
+// less the one at cj = 0
+std::vector<double> rateCoefficients(const DaeSystem& system, double t, std::size_t states,
+                                     std::span<const double> w, std::span<const double> wdot,
+                                     std::vector<double>& values) {
+  const SparsePattern& pattern = system.jacobianPattern();
+  std::vector<double> slope(states, 0.0);
+  for (const double cj : {1.0, 0.0}) {
+    system.jacobian(t, w, wdot, cj, values);
+    for (std::size_t col = 0; col < states; ++col) {
+      for (std::size_t k = pattern.columnStarts()[col]; k < pattern.columnStarts()[col + 1];
+           ++k) {
+        if (pattern.rowIndices()[k] == col) slope[col] += cj == 1.0 ? values[k] : -values[k];
+      }
+    }
+  }
+  return slope;
+}
+
 }  // namespace
 
 bool solveAlgebraicStart(const DaeSystem& system, double t, std::size_t states, std::span<double> w,
@@ -88,8 +107,13 @@ bool solveAlgebraicStart(const DaeSystem& system, double t, std::size_t states, 
       for (std::size_t i = 0; i < m; ++i) trial[states + i] += b[i];
     }
     if (!converged) return false;
+    // each differential row is linear in its own rate, c x' + g(w) (c = +1 or -1 as the rows
+    // come out of elimination): one Jacobi step per round, c from dF/dw' on the diagonal
+    const std::vector<double> slope = rateCoefficients(system, t, states, trial, rate, values);
     system.residual(t, trial, rate, r);
-    for (std::size_t i = 0; i < states; ++i) rate[i] -= r[i];
+    for (std::size_t i = 0; i < states; ++i) {
+      if (slope[i] != 0.0 && std::isfinite(slope[i])) rate[i] -= r[i] / slope[i];
+    }
   }
   // algebraic rates: f_y y' = -(f_x x' + f_t), the right side by central differences in time
   if (m > 0) {

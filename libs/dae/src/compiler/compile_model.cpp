@@ -8,6 +8,9 @@
 #include <bondsim/expr/substitute.h>
 #include <bondsim/expr/tree_eval.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -46,6 +49,12 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   const compiler::ReducedSystem reduced =
       compiler::eliminateTrivialEquations(sys, options.eliminateTrivialEquations);
   const expr::Substitution derivatives = compiler::resolveDerivatives(sys, model);
+  compiler::carryStartGuesses(sys, reduced);
+  // without elimination the unknowns it would remove start from the values it would give them
+  if (!options.eliminateTrivialEquations) {
+    compiler::guessFromElimination(sys, compiler::eliminateTrivialEquations(sys, true),
+                                   lowering.events());
+  }
   const auto reduce = [&](const Expr& e) {
     const Expr r =
         reduced.eliminated.empty() ? e : expr::simplify(expr::substitute(e, reduced.eliminated));
@@ -121,7 +130,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     position.emplace(p, d.unknownNames.size());
     d.unknownNames.push_back(u.name);
     d.unknownComponents.push_back(u.component);
-    d.initial.push_back(u.differential ? u.initial : 0.0);
+    d.initial.push_back(u.initial);  // a state's start value, an algebraic unknown's guess
     if (u.differential) ++d.states;
   }
   d.errorControlled.assign(d.unknownNames.size(), true);
@@ -145,6 +154,18 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   d.n = d.unknownNames.size();
+  // an algebraic unknown given explicitly by a law with kinks (abs, sign, a switched branch,
+  // sqrt) leaves IDA's local error test: its accuracy is its arguments', and at a root its own
+  // derivatives are unbounded (an orifice flow Cv sqrt|dp| as the flow reverses)
+  for (std::size_t i = d.states; i < d.n; ++i) {
+    const Expr& r = residuals[i];
+    if (r.op() != expr::Op::Sub || !r.arg(0).isVariable()) continue;
+    const auto unknown = std::find(d.unknownNames.begin() + static_cast<long>(d.states),
+                                   d.unknownNames.end(), r.arg(0).name());
+    if (unknown == d.unknownNames.end() || expr::dependsOn(r.arg(1), *unknown)) continue;
+    if (compiler::hasKinks(r.arg(1)))
+      d.errorControlled[static_cast<std::size_t>(unknown - d.unknownNames.begin())] = false;
+  }
   compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model,
                            keptOrigins);
 
@@ -192,6 +213,9 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
     arguments.push_back(reduce(ev.a));
     arguments.push_back(reduce(ev.b));
+    if (std::getenv("BONDSIM_DEBUG_EVENTS"))
+      std::fprintf(stderr, "event %s: a = %s\n", ev.text.c_str(),
+                   expr::toString(arguments[arguments.size() - 2]).c_str());
   }
   // abs stays exact; its kinks in F are roots at which the solver restarts
   for (const Expr& x : compiler::absArguments(residuals)) {
@@ -284,6 +308,10 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   for (std::size_t p = 0; p < states; ++p) {
     const auto& u = sys.unknowns[reduced.unknowns[p]];
     info.states.push_back({u.name, u.component, u.initial});
+  }
+  for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
+    const auto& u = sys.unknowns[reduced.unknowns[p]];
+    if (u.guessed && position.count(p)) info.startGuesses.push_back({u.name, u.component, u.initial});
   }
   info.channels = d.channelNames;
   info.outputs = d.outputNames;

@@ -38,6 +38,7 @@ class ElementBuilder {
   void build();
 
  private:
+  void buildEquations();
   const BondEnd& bond(const std::string& port) const { return el_.bonds.at(port).at(0); }
   Expr effort(const std::string& port) const { return var(bond(port).effort); }
   Expr flow(const std::string& port) const { return var(bond(port).flow); }
@@ -88,6 +89,8 @@ class ElementBuilder {
   void junction(bool zero);
   void function();
   void summator();
+  void startGuesses();
+  std::string startVariable(const std::string& local) const;
 
   const ElementInstance& el_;
   FlatSystem& sys_;
@@ -147,7 +150,46 @@ void ElementBuilder::summator() {
   for (const auto& out : signalsOf(PortKind::SignalOut)) equation(var(out) - sum, "sum");
 }
 
+std::string ElementBuilder::startVariable(const std::string& local) const {
+  const auto kind = el_.component->kind;
+  if (kind == ElementKind::ZeroJunction || kind == ElementKind::OneJunction) return name(local);
+  if ((local == "e" || local == "f") && el_.bonds.count("p"))
+    return local == "e" ? bond("p").effort : bond("p").flow;
+  if (local.size() == 2 && (local[0] == 'e' || local[0] == 'f') && el_.bonds.count(local.substr(1)))
+    return local[0] == 'e' ? bond(local.substr(1)).effort : bond(local.substr(1)).flow;
+  if (auto s = el_.signals.find(local); s != el_.signals.end() && !s->second.empty())
+    return s->second[0];
+  return name(local);
+}
+
+void ElementBuilder::startGuesses() {
+  static const std::string kSuffix = "_start";
+  for (const auto& property : el_.component->properties) {
+    const std::string& key = property.name;
+    if (key.size() <= kSuffix.size() || key.compare(key.size() - kSuffix.size(), kSuffix.size(),
+                                                    kSuffix) != 0)
+      continue;
+    const std::string local = key.substr(0, key.size() - kSuffix.size());
+    const std::string variable = startVariable(local);
+    const auto index = sys_.unknownIndex.find(variable);
+    if (index == sys_.unknownIndex.end())
+      fail(el_.origin, "property '" + key + "': there is no unknown '" + local + "' to guess");
+    FlatUnknown& unknown = sys_.unknowns.at(index->second);
+    if (unknown.differential) {
+      fail(el_.origin, "property '" + key + "': '" + local +
+                           "' is a state; its initial value is the element's q0, p0 or y0");
+    }
+    unknown.initial = constant(key, 0.0);
+    unknown.guessed = true;
+  }
+}
+
 void ElementBuilder::build() {
+  buildEquations();
+  startGuesses();
+}
+
+void ElementBuilder::buildEquations() {
   const auto kind = el_.component->kind;
   switch (kind) {
     case ElementKind::SE:

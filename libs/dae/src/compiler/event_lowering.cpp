@@ -25,6 +25,20 @@ bool isSwitchKind(EventKind kind) {
   return kind != EventKind::Mod && kind != EventKind::Floor && kind != EventKind::Kink;
 }
 
+bool hasKinks(const Expr& e) {
+  std::unordered_set<const void*> seen;
+  std::vector<Expr> stack{e};
+  while (!stack.empty()) {
+    const Expr x = stack.back();
+    stack.pop_back();
+    if (x.isVariable() && x.name().rfind("event:", 0) == 0) return true;
+    if (x.args().empty() || !seen.insert(x.id()).second) continue;
+    if (x.op() == Op::Abs || x.op() == Op::Sqrt || x.op() == Op::Cond) return true;
+    for (const Expr& a : x.args()) stack.push_back(a);
+  }
+  return false;
+}
+
 std::vector<Expr> absArguments(const std::vector<Expr>& residuals) {
   std::vector<Expr> found;
   std::unordered_set<const void*> seen;

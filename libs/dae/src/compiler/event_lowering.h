@@ -44,6 +44,10 @@ struct DiscreteEvent {
   std::size_t roots;      ///< number of root functions (2 each)
 };
 
+/// True if e holds an operation whose derivative jumps or is unbounded somewhere: abs, sqrt, a
+/// held event value (sign, relation, min, max, floor, mod) or a conditional.
+bool hasKinks(const expr::Expr& e);
+
 /// The distinct non-constant arguments x of abs(x) in `residuals` (each a kink root).
 std::vector<expr::Expr> absArguments(const std::vector<expr::Expr>& residuals);
 

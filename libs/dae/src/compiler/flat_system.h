@@ -20,6 +20,7 @@ struct FlatUnknown {
   std::string component;        ///< owning component path
   bool differential = false;    ///< a state x (its derivative appears)
   double initial = 0.0;         ///< start value (guess for algebraic unknowns)
+  bool guessed = false;         ///< algebraic, with a start guess from a *_start property
   bool errorControlled = true;  ///< false: an integrator with error-control="off"
 };
 

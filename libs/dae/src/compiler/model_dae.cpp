@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -23,6 +26,10 @@ void modBounds(double k, double& low, double& high) {
 }
 
 constexpr int kMaxEventsAtOneInstant = 100;
+
+bool allFinite(std::span<const double> values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
 
 }  // namespace
 
@@ -169,6 +176,13 @@ bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot
       if (v != before || (newBand == 0.0) != (band == 0.0)) changed = true;
       band = newBand;
     }
+    if (std::getenv("BONDSIM_DEBUG_EVENTS")) {
+      std::fprintf(stderr, "settle t=%.17g it=%d:", t, iteration);
+      for (std::size_t k = 0; k < d.events.size(); ++k)
+        std::fprintf(stderr, " [%s a=%g ad=%g v=%g h=%g]", d.events[k].text.c_str(), s.a[k], s.aDot[k],
+                     slots_[d.events[k].value], d.events[k].band ? slots_[d.events[k].band] : 0.0);
+      std::fprintf(stderr, "\n");
+    }
     if (!changed) return changedAny;
     changedAny = true;
     std::vector<double> now = modes();
@@ -233,6 +247,30 @@ void ModelDae::residual(double t, std::span<const double> w, std::span<const dou
                         std::span<double> r) const {
   load(t, w, wdot);
   run(model_.data().residual, Tape::kResidual, r);
+  if (!allFinite(r)) withCurrentModes([&] { run(model_.data().residual, Tape::kResidual, r); });
+}
+
+void ModelDae::withCurrentModes(const std::function<void()>& evaluate) const {
+  // a step past a root still holds the old mode, whose branch may be out of its domain there
+  // (sqrt of a negative): evaluate with the modes the values have now; the root restarts later
+  const auto& d = model_.data();
+  const std::span<double> args(scratch_.data(), d.arguments.outputCount());
+  run(d.arguments, Tape::kArguments, args);
+  std::vector<std::pair<std::size_t, double>> held;
+  for (const auto& ev : d.events) {
+    if (!compiler::isSwitchKind(ev.kind)) continue;
+    const double a = args[ev.argument];
+    const double b = args[ev.argument + 1];
+    const double g = ev.kind == EventKind::Sign ? a : a - b;
+    if (std::abs(g) <= std::max(slots_[ev.band], compiler::boundaryTolerance(a, b))) continue;
+    const double mode = compiler::switchMode(ev.kind, g);
+    if (mode == slots_[ev.value]) continue;
+    held.emplace_back(ev.value, slots_[ev.value]);
+    slots_[ev.value] = mode;
+  }
+  if (held.empty()) return;
+  evaluate();
+  for (const auto& [slot, value] : held) slots_[slot] = value;
 }
 
 const SparsePattern& ModelDae::jacobianPattern() const {
@@ -244,6 +282,19 @@ void ModelDae::jacobian(double t, std::span<const double> w, std::span<const dou
   load(t, w, wdot);
   slots_[model_.data().cjSlot] = cj;
   run(model_.data().jacobian, Tape::kJacobian, values);
+  if (!allFinite(values))
+    withCurrentModes([&] { run(model_.data().jacobian, Tape::kJacobian, values); });
+  // an unbounded slope where the residual is finite (sqrt at 0: 1/(2 sqrt 0), or 0 * inf):
+  // the iteration matrix only steers Newton, so such an entry is left out (0)
+  if (!allFinite(values)) {
+    std::vector<double> r(model_.data().n);
+    residual(t, w, wdot, r);
+    if (allFinite(r)) {
+      for (double& v : values) {
+        if (!std::isfinite(v)) v = 0.0;
+      }
+    }
+  }
 }
 
 std::string ModelDae::unknownName(std::size_t i) const {

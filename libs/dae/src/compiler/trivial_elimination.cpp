@@ -199,4 +199,48 @@ ReducedSystem eliminateTrivialEquations(const FlatSystem& sys, bool enabled) {
   return out;
 }
 
+void carryStartGuesses(FlatSystem& system, const ReducedSystem& reduced) {
+  for (const auto& [name, value] : reduced.eliminated) {
+    const auto x = system.unknownIndex.find(name);
+    if (x == system.unknownIndex.end() || !system.unknowns[x->second].guessed) continue;
+    const auto free = expr::freeVariables(value);
+    if (free.size() != 1) continue;
+    const auto y = system.unknownIndex.find(free.front());
+    if (y == system.unknownIndex.end()) continue;
+    FlatUnknown& kept = system.unknowns[y->second];
+    if (kept.differential || kept.guessed) continue;
+    // affine in y: b = x(0), a = x(1) - b
+    const auto at = [&](double v) {
+      const expr::Expr e =
+          expr::simplify(expr::substitute(value, {{free.front(), expr::Expr::constant(v)}}));
+      return e.isConstant() ? e.value() : std::nan("");
+    };
+    const double b = at(0.0);
+    const double a = at(1.0) - b;
+    if (!std::isfinite(a) || !std::isfinite(b) || a == 0.0) continue;
+    kept.initial = (system.unknowns[x->second].initial - b) / a;
+    kept.guessed = true;
+  }
+}
+
+void guessFromElimination(FlatSystem& system, const ReducedSystem& reduced,
+                          const std::vector<DiscreteEvent>& events) {
+  expr::Substitution known;
+  for (const auto& u : system.unknowns) {
+    known.emplace(u.name, Expr::constant(u.initial));
+    if (u.differential) known.emplace(derivativeName(u.name), Expr::constant(0.0));
+  }
+  known.emplace("t", Expr::constant(0.0));
+  const expr::Substitution direct = directValues(events, [](const Expr& e) { return e; });
+  for (const auto& [name, value] : reduced.eliminated) {
+    const auto x = system.unknownIndex.find(name);
+    if (x == system.unknownIndex.end()) continue;
+    FlatUnknown& unknown = system.unknowns[x->second];
+    if (unknown.differential || unknown.guessed) continue;
+    const Expr e = expr::simplify(
+        expr::substitute(expr::simplify(expr::substitute(value, direct)), known));
+    if (e.isConstant() && std::isfinite(e.value())) unknown.initial = e.value();
+  }
+}
+
 }  // namespace bondsim::dae::compiler

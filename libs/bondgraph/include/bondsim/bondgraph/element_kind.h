@@ -58,6 +58,12 @@ std::vector<PortSpec> fixedPorts(ElementKind kind);
 /// main relation.
 std::vector<std::string> propertyNames(ElementKind kind);
 
+/// The optional start-guess properties of a kind, each "<variable>_start" (e.g. "e_start" for
+/// the effort of a one-port, "e1_start" for port 1 of a TF, "y_start" for a signal output):
+/// Newton's first guess for that algebraic unknown at the start time. A function block takes
+/// "<output>_start" for each output.
+std::vector<std::string> startPropertyNames(ElementKind kind);
+
 /// True for the properties that hold plain text, not an expression: `signs`, `title`,
 /// `joints`, `probes` and the integrator's `error-control` (`on` or `off`).
 bool isTextProperty(std::string_view name);

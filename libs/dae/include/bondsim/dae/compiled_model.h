@@ -43,6 +43,7 @@ struct ModelInfo {
   std::string sizeReport;                  ///< "n differential + m algebraic equations"
   std::string flatSizeReport;              ///< the same before elimination
   std::vector<StateInfo> states;           ///< the differential states
+  std::vector<StateInfo> startGuesses;     ///< algebraic unknowns of IDA with a *_start guess
   std::vector<std::string> channels;       ///< display / ipc channel names, CSV order
   std::vector<std::string> outputs;        ///< named outputs, CSV order
   std::vector<ParameterValue> parameters;  ///< every parameter with its final value

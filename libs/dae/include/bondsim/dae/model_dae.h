@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -111,6 +112,7 @@ class ModelDae : public DaeSystem {
               compiler::SwitchSample& s) const;
   bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start) const;
   std::string describeEvent(std::size_t k) const;
+  void withCurrentModes(const std::function<void()>& evaluate) const;
 
   const CompiledModel& model_;
   mutable std::vector<double> slots_;

@@ -1,0 +1,276 @@
+// the models of models/examples/hybrid against closed forms or independent references, at the
+// files' own tolerances (rtol 1e-8), with trivial-equation elimination on and off: steps already
+// on at t = 0, drag that starts at its kink, an orifice whose flow reverses, valves in series,
+// a rectifier's diode and Coulomb friction that sticks
+#include <gtest/gtest.h>
+
+#include <bondsim/bondgraph/model_io.h>
+#include <bondsim/dae/compiled_model.h>
+#include <bondsim/dae/simulation.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bondsim::models::test {
+namespace {
+
+/// Every output row of one run of an example.
+struct ExampleRun {
+  std::vector<std::string> names;
+  std::vector<double> time;
+  std::vector<std::vector<double>> outputs;
+  dae::SimulationResult result;
+  double rtol = 0.0;
+
+  std::vector<double> column(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    std::vector<double> out;
+    if (it == names.end()) return out;
+    const auto k = static_cast<std::size_t>(it - names.begin());
+    for (const auto& row : outputs) out.push_back(row[k]);
+    return out;
+  }
+};
+
+ExampleRun runExample(const std::string& file, bool eliminate) {
+  const bondgraph::Model model = bondgraph::readModelFile(std::string(BONDSIM_SOURCE_DIR) +
+                                                          "/models/examples/hybrid/" + file);
+  dae::CompileOptions compile;
+  compile.eliminateTrivialEquations = eliminate;
+  const dae::CompiledModel compiled = dae::compileModel(model, compile);
+  ExampleRun run;
+  run.names = compiled.outputNames();
+  const dae::SolverOptions options = dae::solverOptionsFor(model);
+  run.rtol = options.relativeTolerance;
+  run.result = dae::simulate(compiled, options, [&](const dae::OutputRow& row) {
+    run.time.push_back(row.time);
+    run.outputs.push_back(row.outputs);
+    return true;
+  });
+  return run;
+}
+
+/// Checks column `name` against `exact` at every row, within 10 rtol of `range`.
+void expectFollows(const ExampleRun& run, const std::string& name,
+                   const std::function<double(double)>& exact, double range) {
+  const std::vector<double> y = run.column(name);
+  ASSERT_EQ(y.size(), run.time.size());
+  const double tolerance = 10 * run.rtol * range;
+  double worst = 0.0;
+  double at = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double error = std::abs(y[i] - exact(run.time[i]));
+    if (!(error <= worst)) {
+      worst = error;
+      at = run.time[i];
+    }
+  }
+  EXPECT_LE(worst, tolerance) << name << ": worst error at t = " << at;
+  std::printf("  %-8s worst error %.3g (bound %.3g) at t = %.6g\n", name.c_str(), worst, tolerance,
+              at);
+}
+
+/// Classical RK4 of x' = f(t, x) from 0 with step h, sampled at `times`.
+template <std::size_t N>
+std::vector<std::array<double, N>> rk4(
+    const std::function<std::array<double, N>(double, const std::array<double, N>&)>& f,
+    std::array<double, N> x, double h, const std::vector<double>& times) {
+  std::vector<std::array<double, N>> out;
+  double t = 0.0;
+  const auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
+    std::array<double, N> r{};
+    for (std::size_t i = 0; i < N; ++i) r[i] = a[i] + s * b[i];
+    return r;
+  };
+  for (double target : times) {
+    while (t < target - 1e-12) {
+      const double step = std::min(h, target - t);
+      const auto k1 = f(t, x);
+      const auto k2 = f(t + step / 2, axpy(x, step / 2, k1));
+      const auto k3 = f(t + step / 2, axpy(x, step / 2, k2));
+      const auto k4 = f(t + step, axpy(x, step, k3));
+      for (std::size_t i = 0; i < N; ++i) x[i] += step / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      t += step;
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
+class HybridExample : public ::testing::TestWithParam<bool> {};
+
+TEST_P(HybridExample, StepsAlreadyOnAtZeroChargeEveryCircuit) {
+  const ExampleRun run = runExample("steps_at_zero.bgm", GetParam());
+  const double u0 = 10.0;
+  for (const char* k : {"1", "2", "3"}) {
+    expectFollows(run, std::string("uC") + k, [&](double t) { return u0 * (1 - std::exp(-t)); },
+                  u0);
+    // from the first row on the source is on (its right limit at t = 0) and the current the
+    // CSV shows is the one that charges the capacitor
+    expectFollows(run, std::string("e") + k, [&](double) { return u0; }, u0);
+    expectFollows(run, std::string("i") + k, [&](double t) { return u0 * std::exp(-t); }, u0);
+  }
+}
+
+TEST_P(HybridExample, QuadraticDragFromRestAndThroughTheTurningPoint) {
+  const ExampleRun run = runExample("quadratic_drag.bgm", GetParam());
+  const double m = 1, g = 9.81, cd = 0.5, v0 = 10;
+  const double vt = std::sqrt(m * g / cd);
+  const double t1 = vt / g * std::atan(v0 / vt);
+  expectFollows(run, "v1", [&](double t) { return -vt * std::tanh(g * t / vt); }, vt);
+  const auto thrown = [&](double t) {
+    return t < t1 ? vt * std::tan(std::atan(v0 / vt) - g * t / vt)
+                  : -vt * std::tanh(g * (t - t1) / vt);
+  };
+  expectFollows(run, "v2", thrown, v0 + vt);
+  // the drag the CSV shows opposes the velocity the run integrated
+  expectFollows(run, "drag2", [&](double t) { return cd * thrown(t) * std::abs(thrown(t)); },
+                cd * v0 * v0);
+}
+
+TEST_P(HybridExample, TwoTanksWhoseLevelsCrossInBothWritings) {
+  const ExampleRun run = runExample("two_tanks.bgm", GetParam());
+  const double cv = 1, cv2 = 0.5, qin = 1, area = 1;
+  const auto orifice = [](double c, double e) {
+    return c * (e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0)) * std::sqrt(std::abs(e));
+  };
+  const std::function<std::array<double, 2>(double, const std::array<double, 2>&)> f =
+      [&](double, const std::array<double, 2>& p) {
+        const double q = orifice(cv, p[0] - p[1]);
+        return std::array<double, 2>{(qin - q) / area, (q - orifice(cv2, p[1])) / area};
+      };
+  // the reference, checked against itself at twice the step
+  const auto fine = rk4<2>(f, {0.5, 4.0}, 1e-5, run.time);
+  const auto coarse = rk4<2>(f, {0.5, 4.0}, 2e-5, run.time);
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    ASSERT_NEAR(fine[i][0], coarse[i][0], 1e-8) << run.time[i];
+    ASSERT_NEAR(fine[i][1], coarse[i][1], 1e-8) << run.time[i];
+  }
+  bool crossed = false;
+  for (const auto& p : fine) crossed = crossed || p[0] > p[1];
+  ASSERT_TRUE(crossed) << "the levels must cross";
+  const auto at = [&](std::size_t k) {
+    return [&, k](double t) {
+      const auto i = static_cast<std::size_t>(
+          std::lower_bound(run.time.begin(), run.time.end(), t - 1e-12) - run.time.begin());
+      return fine[i][k];
+    };
+  };
+  for (const char* system : {"A", "B"}) {
+    expectFollows(run, std::string("p1") + system, at(0), 5.0);
+    expectFollows(run, std::string("p2") + system, at(1), 5.0);
+    expectFollows(
+        run, std::string("q") + system,
+        [&](double t) { return orifice(cv, at(0)(t) - at(1)(t)); }, 2.0);
+  }
+}
+
+TEST_P(HybridExample, ValvesInSeriesFillTheTank) {
+  const ExampleRun run = runExample("valves_in_series.bgm", GetParam());
+  const double p0 = 4, ca = 1, cb = 2, ct = 1;
+  const double ceq = ca * cb / std::sqrt(ca * ca + cb * cb);
+  const auto root = [&](double t) { return std::sqrt(p0) - ceq * t / (2 * ct); };
+  expectFollows(run, "p", [&](double t) { return p0 - root(t) * root(t); }, p0);
+  expectFollows(run, "f", [&](double t) { return ceq * root(t); }, ceq * std::sqrt(p0));
+  expectFollows(run, "dpA", [&](double t) { return std::pow(ceq * root(t) / ca, 2); }, p0);
+  expectFollows(run, "dpB", [&](double t) { return std::pow(ceq * root(t) / cb, 2); }, p0);
+}
+
+/// The rectifier's capacitor voltage: each diode mode is u' = -a u + b sin(w t), solved
+/// exactly; the mode switches where U0 sin(w t) - u crosses zero (bisection on the exact form).
+std::vector<double> rectifierReference(const std::vector<double>& times) {
+  const double u0 = 10, w = 314.1592653589793, ron = 1, goff = 1e-6, cap = 1e-4, rl = 100;
+  const auto coefficients = [&](bool on, double& a, double& b) {
+    const double g = on ? 1 / ron : goff;
+    a = (g + 1 / rl) / cap;
+    b = u0 * g / cap;
+  };
+  const auto particular = [&](double a, double b, double t) {
+    return b * (a * std::sin(w * t) - w * std::cos(w * t)) / (a * a + w * w);
+  };
+  const auto exact = [&](bool on, double t0, double x0, double t) {
+    double a = 0, b = 0;
+    coefficients(on, a, b);
+    return particular(a, b, t) + (x0 - particular(a, b, t0)) * std::exp(-a * (t - t0));
+  };
+  const auto gap = [&](bool on, double t0, double x0, double t) {
+    return u0 * std::sin(w * t) - exact(on, t0, x0, t);
+  };
+  std::vector<double> out;
+  bool on = true;  // at t = 0 the source and the capacitor are both at 0 and the source rises
+  double t0 = 0.0, x0 = 0.0;
+  const double dt = 1e-7;
+  double t = 0.0;
+  std::size_t next = 0;
+  while (next < times.size()) {
+    const double t1 = t + dt;
+    // a switch inside (t, t1]: the gap changes sign (ignore the start of the segment)
+    if (t > t0 && (gap(on, t0, x0, t1) > 0) != on) {
+      double lo = t, hi = t1;
+      for (int i = 0; i < 80; ++i) {
+        const double mid = (lo + hi) / 2;
+        ((gap(on, t0, x0, mid) > 0) == on ? lo : hi) = mid;
+      }
+      x0 = exact(on, t0, x0, hi);
+      t0 = hi;
+      on = !on;
+    }
+    while (next < times.size() && times[next] <= t1 + 1e-15) {
+      out.push_back(exact(on, t0, x0, times[next]));
+      ++next;
+    }
+    t = t1;
+  }
+  return out;
+}
+
+TEST_P(HybridExample, HalfWaveRectifierFollowsThePiecewiseExactSolution) {
+  const ExampleRun run = runExample("half_wave_rectifier.bgm", GetParam());
+  const std::vector<double> reference = rectifierReference(run.time);
+  const auto at = [&](double t) {
+    const auto i = static_cast<std::size_t>(
+        std::lower_bound(run.time.begin(), run.time.end(), t - 1e-15) - run.time.begin());
+    return reference[i];
+  };
+  expectFollows(run, "u", at, 10.0);
+  std::printf("  rectifier: %ld events, %ld steps\n", run.result.events,
+              run.result.run.statistics.steps);
+  EXPECT_GE(run.result.events, 6);  // on and off in each of three periods
+}
+
+TEST_P(HybridExample, CoulombFrictionSticksWithoutChattering) {
+  const ExampleRun run = runExample("coulomb_friction.bgm", GetParam());
+  const double m = 2, fc = 4, v0 = 1.5;
+  const double ts = m * v0 / fc;
+  expectFollows(run, "v", [&](double t) { return t < ts ? v0 - fc * t / m : 0.0; }, v0);
+  expectFollows(
+      run, "x",
+      [&](double t) {
+        const double s = std::min(t, ts);
+        return v0 * s - fc * s * s / (2 * m);
+      },
+      m * v0 * v0 / (2 * fc));
+  // stuck: the friction the CSV shows is the one the integration used, zero
+  const std::vector<double> friction = run.column("friction");
+  for (std::size_t i = 0; i < friction.size(); ++i) {
+    if (run.time[i] > ts + 1e-6) {
+      EXPECT_EQ(friction[i], 0.0) << run.time[i];
+    } else if (run.time[i] < ts - 1e-6) {
+      EXPECT_EQ(friction[i], fc) << run.time[i];
+    }
+  }
+  EXPECT_LE(run.result.events, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Elimination, HybridExample, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "eliminated" : "not_eliminated";
+                         });
+
+}  // namespace
+}  // namespace bondsim::models::test
