@@ -26,6 +26,10 @@ double boundaryTolerance(double a, double b) {
   return 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
+double rootReach(double a, double b) {
+  return 1e-6 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
 double stickingBand(double a, double b) {
   return 1e3 * boundaryTolerance(a, b);
 }

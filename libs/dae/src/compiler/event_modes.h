@@ -26,6 +26,11 @@ struct SwitchSample {
 /// size |a|, |b|: 1e-12 of their scale (at least 1e-12).
 double boundaryTolerance(double a, double b);
 
+/// How far from zero a switching function whose root IDA just reported may sit once the
+/// algebraic unknowns are made consistent (the root is found on interpolated values): 1e-6 of
+/// the arguments' scale.
+double rootReach(double a, double b);
+
 /// The band h put around g = 0 while g sticks there (its roots are g - h and g + h).
 double stickingBand(double a, double b);
 

@@ -138,8 +138,8 @@ std::string ModelDae::describeEvent(std::size_t k) const {
   return "'" + ev.text + "'" + (ev.component.empty() ? "" : " of component '" + ev.component + "'");
 }
 
-bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot,
-                           bool start) const {
+bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot, bool start,
+                           const std::vector<bool>& fired) const {
   const auto& d = model_.data();
   constexpr int kMaxIterations = 32;
   bool changedAny = false;
@@ -171,7 +171,10 @@ bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot
       }
       double& band = slots_[ev.band];
       bool sticks = false;
-      v = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k], band, sticks);
+      // a root IDA found on interpolated values may leave consistent values a little off zero:
+      // it is on the boundary within the interpolation's accuracy
+      const double reach = fired.empty() || !fired[k] ? band : std::max(band, compiler::rootReach(s.a[k], s.b[k]));
+      v = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k], reach, sticks);
       const double newBand = sticks ? compiler::stickingBand(s.a[k], s.b[k]) : 0.0;
       if (v != before || (newBand == 0.0) != (band == 0.0)) changed = true;
       band = newBand;
@@ -239,7 +242,7 @@ void ModelDae::initialValues(std::span<double> w, std::span<double> wdot) const 
   if (events.empty()) {
     compiler::solveAlgebraicStart(*this, startTime_, d.states, w, wdot);
   } else {
-    settleModes(startTime_, w, wdot, true);
+    settleModes(startTime_, w, wdot, true, {});
   }
 }
 
@@ -351,7 +354,14 @@ RootResponse ModelDae::onRoot(double t, std::span<const int> found, std::span<do
     changed = changed || v != before;
   }
   // sign and relations: event iteration from the values at t, right limits on the boundary
-  if (switches) changed = settleModes(t, w, wdot, false) || changed;
+  if (switches) {
+    std::vector<bool> fired(d.events.size(), false);
+    for (std::size_t k = 0; k < d.events.size(); ++k) {
+      const auto& ev = d.events[k];
+      for (std::size_t r = 0; r < ev.roots; ++r) fired[k] = fired[k] || found[ev.firstRoot + r] != 0;
+    }
+    changed = settleModes(t, w, wdot, false, fired) || changed;
+  }
   if (!changed) return RootResponse::kContinue;
   ++events_;
   // many events at one instant: chattering

@@ -110,7 +110,8 @@ class ModelDae : public DaeSystem {
   void load(double t, std::span<const double> w, std::span<const double> wdot) const;
   void sample(double t, std::span<const double> w, std::span<const double> wdot,
               compiler::SwitchSample& s) const;
-  bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start) const;
+  bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start,
+                   const std::vector<bool>& fired) const;
   std::string describeEvent(std::size_t k) const;
   void withCurrentModes(const std::function<void()>& evaluate) const;
 
