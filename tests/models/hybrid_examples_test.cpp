@@ -6,6 +6,7 @@
 
 #include <bondsim/bondgraph/model_io.h>
 #include <bondsim/dae/compiled_model.h>
+#include <bondsim/dae/model_dae.h>
 #include <bondsim/dae/simulation.h>
 
 #include <algorithm>
@@ -38,8 +39,8 @@ struct ExampleRun {
 };
 
 ExampleRun runExample(const std::string& file, bool eliminate) {
-  const bondgraph::Model model = bondgraph::readModelFile(std::string(BONDSIM_SOURCE_DIR) +
-                                                          "/models/examples/hybrid/" + file);
+  const bondgraph::Model model =
+      bondgraph::readModelFile(std::string(BONDSIM_SOURCE_DIR) + "/models/examples/hybrid/" + file);
   dae::CompileOptions compile;
   compile.eliminateTrivialEquations = eliminate;
   const dae::CompiledModel compiled = dae::compileModel(model, compile);
@@ -72,8 +73,8 @@ void expectFollows(const ExampleRun& run, const std::string& name,
       expected = exact(run.time[i]);
     }
   }
-  EXPECT_LE(worst, tolerance) << name << ": worst error at t = " << at << ": " << value
-                              << " where " << expected << " is exact";
+  EXPECT_LE(worst, tolerance) << name << ": worst error at t = " << at << ": " << value << " where "
+                              << expected << " is exact";
   std::printf("  %-8s worst error %.3g (bound %.3g) at t = %.6g\n", name.c_str(), worst, tolerance,
               at);
 }
@@ -97,7 +98,8 @@ std::vector<std::array<double, N>> rk4(
       const auto k2 = f(t + step / 2, axpy(x, step / 2, k1));
       const auto k3 = f(t + step / 2, axpy(x, step / 2, k2));
       const auto k4 = f(t + step, axpy(x, step, k3));
-      for (std::size_t i = 0; i < N; ++i) x[i] += step / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      for (std::size_t i = 0; i < N; ++i)
+        x[i] += step / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
       t += step;
     }
     out.push_back(x);
@@ -111,12 +113,14 @@ TEST_P(HybridExample, StepsAlreadyOnAtZeroChargeEveryCircuit) {
   const ExampleRun run = runExample("steps_at_zero.bgm", GetParam());
   const double u0 = 10.0;
   for (const char* k : {"1", "2", "3"}) {
-    expectFollows(run, std::string("uC") + k, [&](double t) { return u0 * (1 - std::exp(-t)); },
-                  u0);
+    expectFollows(
+        run, std::string("uC") + k, [&](double t) { return u0 * (1 - std::exp(-t)); }, u0);
     // from the first row on the source is on (its right limit at t = 0) and the current the
     // CSV shows is the one that charges the capacitor
-    expectFollows(run, std::string("e") + k, [&](double) { return u0; }, u0);
-    expectFollows(run, std::string("i") + k, [&](double t) { return u0 * std::exp(-t); }, u0);
+    expectFollows(
+        run, std::string("e") + k, [&](double) { return u0; }, u0);
+    expectFollows(
+        run, std::string("i") + k, [&](double t) { return u0 * std::exp(-t); }, u0);
   }
 }
 
@@ -125,15 +129,16 @@ TEST_P(HybridExample, QuadraticDragFromRestAndThroughTheTurningPoint) {
   const double m = 1, g = 9.81, cd = 0.5, v0 = 10;
   const double vt = std::sqrt(m * g / cd);
   const double t1 = vt / g * std::atan(v0 / vt);
-  expectFollows(run, "v1", [&](double t) { return -vt * std::tanh(g * t / vt); }, vt);
+  expectFollows(
+      run, "v1", [&](double t) { return -vt * std::tanh(g * t / vt); }, vt);
   const auto thrown = [&](double t) {
     return t < t1 ? vt * std::tan(std::atan(v0 / vt) - g * t / vt)
                   : -vt * std::tanh(g * (t - t1) / vt);
   };
   expectFollows(run, "v2", thrown, v0 + vt);
   // the drag the CSV shows opposes the velocity the run integrated
-  expectFollows(run, "drag2", [&](double t) { return cd * thrown(t) * std::abs(thrown(t)); },
-                cd * v0 * v0);
+  expectFollows(
+      run, "drag2", [&](double t) { return cd * thrown(t) * std::abs(thrown(t)); }, cd * v0 * v0);
 }
 
 // with elimination only: without it the flow reversal still ends in a Newton failure at the
@@ -186,10 +191,14 @@ TEST_P(HybridExample, ValvesInSeriesFillTheTank) {
   const double p0 = 4, ca = 1, cb = 2, ct = 1;
   const double ceq = ca * cb / std::sqrt(ca * ca + cb * cb);
   const auto root = [&](double t) { return std::sqrt(p0) - ceq * t / (2 * ct); };
-  expectFollows(run, "p", [&](double t) { return p0 - root(t) * root(t); }, p0);
-  expectFollows(run, "f", [&](double t) { return ceq * root(t); }, ceq * std::sqrt(p0));
-  expectFollows(run, "dpA", [&](double t) { return std::pow(ceq * root(t) / ca, 2); }, p0);
-  expectFollows(run, "dpB", [&](double t) { return std::pow(ceq * root(t) / cb, 2); }, p0);
+  expectFollows(
+      run, "p", [&](double t) { return p0 - root(t) * root(t); }, p0);
+  expectFollows(
+      run, "f", [&](double t) { return ceq * root(t); }, ceq * std::sqrt(p0));
+  expectFollows(
+      run, "dpA", [&](double t) { return std::pow(ceq * root(t) / ca, 2); }, p0);
+  expectFollows(
+      run, "dpB", [&](double t) { return std::pow(ceq * root(t) / cb, 2); }, p0);
 }
 
 /// The rectifier's capacitor voltage: each diode mode is u' = -a u + b sin(w t), solved
@@ -258,7 +267,8 @@ TEST_P(HybridExample, CoulombFrictionSticksWithoutChattering) {
   const ExampleRun run = runExample("coulomb_friction.bgm", GetParam());
   const double m = 2, fc = 4, v0 = 1.5;
   const double ts = m * v0 / fc;
-  expectFollows(run, "v", [&](double t) { return t < ts ? v0 - fc * t / m : 0.0; }, v0);
+  expectFollows(
+      run, "v", [&](double t) { return t < ts ? v0 - fc * t / m : 0.0; }, v0);
   expectFollows(
       run, "x",
       [&](double t) {
@@ -282,6 +292,171 @@ INSTANTIATE_TEST_SUITE_P(Elimination, HybridExample, ::testing::Bool(),
                          [](const ::testing::TestParamInfo<bool>& info) {
                            return info.param ? "eliminated" : "not_eliminated";
                          });
+
+/// A mass at rest with Coulomb friction Fc sign(v), pushed by F0 (F0 is a parameter).
+std::string pushedMass(double f0) {
+  return R"xml(<?xml version="1.0" encoding="UTF-8"?>
+<bondgraph version="1" name="pushed_mass">
+  <parameter name="m" value="2"/>
+  <parameter name="Fc" value="4"/>
+  <parameter name="F0" value=")xml" +
+         std::to_string(f0) + R"xml("/>
+  <document>
+    <component name="Push" kind="SE" x="0" y="0">
+      <property name="e" value="F0"/>
+    </component>
+    <component name="J" kind="1" x="160" y="0">
+      <port name="a" kind="power" direction="in" side="left" offset="0.5"/>
+      <port name="m" kind="power" direction="out" side="top" offset="0.5"/>
+      <port name="r" kind="power" direction="out" side="right" offset="0.5"/>
+    </component>
+    <component name="Mass" kind="I" x="160" y="160">
+      <property name="f" value="p/m"/>
+    </component>
+    <component name="Friction" kind="R" x="320" y="0">
+      <property name="e" value="Fc*sign(f)"/>
+    </component>
+    <bond from="Push.p" to="J.a"/>
+    <bond from="J.m" to="Mass.p"/>
+    <bond from="J.r" to="Friction.p"/>
+  </document>
+  <output name="v" expression="Mass.f"/>
+</bondgraph>
+)xml";
+}
+
+dae::SolverOptions shortRun() {
+  dae::SolverOptions options;
+  options.endTime = 1.0;
+  options.outputInterval = 0.1;
+  options.relativeTolerance = 1e-8;
+  options.absoluteTolerance = 1e-10;
+  return options;
+}
+
+TEST(HybridSemantics, AModeOnItsBoundaryAtTheStartTakesTheSideTheMotionGoesTo) {
+  // at rest, pushed harder than the friction: sign(0) = 0 would give v' = F0/m, but the motion
+  // leaves v = 0 upward, so the friction acts from t = 0 and v = (F0 - Fc) t / m
+  for (bool eliminate : {true, false}) {
+    dae::CompileOptions compile;
+    compile.eliminateTrivialEquations = eliminate;
+    const dae::CompiledModel model =
+        dae::compileModel(bondgraph::readModelString(pushedMass(6.0), "pushed.bgm"), compile);
+    dae::simulate(model, shortRun(), [&](const dae::OutputRow& row) {
+      EXPECT_NEAR(row.outputs[0], (6.0 - 4.0) * row.time / 2.0, 1e-7) << row.time;
+      return true;
+    });
+  }
+}
+
+TEST(HybridSemantics, AStuckSignThatNoModeCanHoldIsReportedAsChattering) {
+  // pushed by less than the friction from rest: +1 drives it back, -1 forward, and 0 (no
+  // friction) lets the push move it; a sliding mode the model does not describe
+  const dae::CompiledModel model =
+      dae::compileModel(bondgraph::readModelString(pushedMass(2.0), "pushed.bgm"));
+  try {
+    dae::simulate(model, shortRun(), [](const dae::OutputRow&) { return true; });
+    FAIL() << "expected a chattering error";
+  } catch (const std::exception& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("'sign(Friction.f)' of component 'Friction' chatters"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("neither branch is consistent"), std::string::npos) << text;
+  }
+}
+
+TEST(HybridSemantics, AnEventOnAnOutputTimeShowsTheValueAfterIt) {
+  // a step at t = 0.5, an output time: that row holds the value after the switch
+  const std::string xml = R"xml(<?xml version="1.0" encoding="UTF-8"?>
+<bondgraph version="1" name="step">
+  <document>
+    <component name="Drive" kind="input" x="0" y="0">
+      <property name="y" value="t &gt;= 0.5 ? 1 : 0"/>
+    </component>
+    <component name="Sum" kind="integrator" x="160" y="0"/>
+    <component name="Plot" kind="xt-plot" x="320" y="0">
+      <port name="x" kind="in" side="left" offset="0.5"/>
+    </component>
+    <signal from="Drive.y" to="Sum.u"/>
+    <signal from="Sum.y" to="Plot.x"/>
+  </document>
+  <output name="drive" expression="Drive.y"/>
+  <output name="sum" expression="Sum.y"/>
+</bondgraph>
+)xml";
+  const dae::CompiledModel model = dae::compileModel(bondgraph::readModelString(xml, "step.bgm"));
+  dae::SolverOptions options = shortRun();
+  options.outputInterval = 0.05;
+  int rows = 0;
+  const auto result = dae::simulate(model, options, [&](const dae::OutputRow& row) {
+    ++rows;
+    const bool on = row.time >= 0.5 - 1e-12;
+    EXPECT_EQ(row.outputs[0], on ? 1.0 : 0.0) << row.time;
+    EXPECT_NEAR(row.outputs[1], on ? row.time - 0.5 : 0.0, 1e-9) << row.time;
+    return true;
+  });
+  EXPECT_EQ(rows, 21);
+  EXPECT_EQ(result.events, 1);
+  // with event rows, the switch adds the row before it and the row after it at t = 0.5
+  options.eventRows = true;
+  std::vector<std::pair<double, double>> seen;
+  dae::simulate(model, options, [&](const dae::OutputRow& row) {
+    seen.emplace_back(row.time, row.outputs[0]);
+    return true;
+  });
+  ASSERT_EQ(seen.size(), 22u);
+  std::size_t at = 0;
+  while (at < seen.size() && seen[at].first < 0.5 - 1e-9) ++at;
+  ASSERT_LT(at + 1, seen.size());
+  EXPECT_NEAR(seen[at].first, 0.5, 1e-9);
+  EXPECT_EQ(seen[at].second, 0.0);
+  EXPECT_NEAR(seen[at + 1].first, 0.5, 1e-9);
+  EXPECT_EQ(seen[at + 1].second, 1.0);
+}
+
+TEST(HybridSemantics, AHeldViewerReplyIsIntegratedAsASampleAndHold) {
+  // the reply set at each row holds until the next; the solver restarts at every change, so the
+  // integral is the exact sum of the held values times the interval
+  const std::string xml = R"xml(<?xml version="1.0" encoding="UTF-8"?>
+<bondgraph version="1" name="held_reply">
+  <document>
+    <component name="Clock" kind="input" x="0" y="0">
+      <property name="y" value="t"/>
+    </component>
+    <component name="Pipe" kind="ipc" x="160" y="0">
+      <port name="x" kind="in" side="left" offset="0.5"/>
+      <port name="r" kind="out" side="right" offset="0.5"/>
+      <property name="joints" value="base/x"/>
+      <property name="probes" value="tool.x"/>
+    </component>
+    <component name="Sum" kind="integrator" x="320" y="0"/>
+    <component name="Plot" kind="xt-plot" x="480" y="0">
+      <port name="s" kind="in" side="left" offset="0.5"/>
+    </component>
+    <signal from="Clock.y" to="Pipe.x"/>
+    <signal from="Pipe.r" to="Sum.u"/>
+    <signal from="Sum.y" to="Plot.s"/>
+  </document>
+  <output name="sum" expression="Sum.y"/>
+</bondgraph>
+)xml";
+  const dae::CompiledModel model =
+      dae::compileModel(bondgraph::readModelString(xml, "held_reply.bgm"));
+  dae::SolverOptions options = shortRun();
+  options.outputInterval = 0.1;
+  int k = 0;
+  double exact = 0.0;  // the sample-and-hold integral up to this row
+  double held = 0.0;
+  dae::simulateWithSystem(model, options, [&](const dae::OutputRow& row, dae::ModelDae& system) {
+    EXPECT_NEAR(row.outputs[0], exact, 1e-9) << "row " << k << " at t = " << row.time;
+    held = (k + 1) * (k + 1);  // a reply that jumps at every row
+    system.setExternalInput(0, held);
+    exact += held * 0.1;
+    ++k;
+    return true;
+  });
+  EXPECT_EQ(k, 11);
+}
 
 }  // namespace
 }  // namespace bondsim::models::test

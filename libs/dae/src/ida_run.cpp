@@ -32,6 +32,8 @@ RunResult IdaSession::run(const OutputCallback& output) {
   restart(grid.t0, grid.time(1), options_.computeConsistentInitialValues);
   bool running = emit(grid.t0);
   double restartedAt = grid.t0;
+  if (running && system_.takeInputChange())
+    handleEvent(grid.t0, grid.time(1), result, false, true, OutputCallback{});
   long long k = 1;
   while (running && k <= grid.count) {
     const double tout = grid.time(k);
@@ -86,7 +88,7 @@ RunResult IdaSession::finish(RunResult& result, bool running,
 }
 
 RootResponse IdaSession::handleEvent(double t, double tout, RunResult& result, bool root,
-                                      bool forceRestart, const OutputCallback& output) {
+                                     bool forceRestart, const OutputCallback& output) {
   std::vector<int> found(system_.rootCount(), 0);
   if (root) {
     ++result.statistics.rootEvents;

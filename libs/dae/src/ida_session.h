@@ -42,7 +42,8 @@ class IdaSession {
   RunResult finish(RunResult& result, bool running,
                    std::chrono::steady_clock::time_point started) const;
   /// An event at t: a root (found from IDA), a mode due at an output time, or a changed input
-  /// (`forceRestart` restarts even when nothing discrete changed); reports the event rows when asked for.
+  /// (`forceRestart` restarts even when nothing discrete changed); reports the event rows when
+  /// asked for.
   RootResponse handleEvent(double t, double tout, RunResult& result, bool root, bool forceRestart,
                            const OutputCallback& output);
   void addStatistics(SolverStatistics& total) const;

@@ -59,6 +59,8 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
   restart(t0, grid.time(1), options_.computeConsistentInitialValues);
   bool running = output ? output(t0, w(), wdot()) : true;
   double restartedAt = t0;
+  if (running && system_.takeInputChange())
+    handleEvent(t0, grid.time(1), result, false, true, OutputCallback{});
   long long k = 1;
   while (running && k <= grid.count) {
     // a restart exactly at an output time: report the values after it directly

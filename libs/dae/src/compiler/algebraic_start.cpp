@@ -69,8 +69,7 @@ std::vector<double> rateCoefficients(const DaeSystem& system, double t, std::siz
   for (const double cj : {1.0, 0.0}) {
     system.jacobian(t, w, wdot, cj, values);
     for (std::size_t col = 0; col < states; ++col) {
-      for (std::size_t k = pattern.columnStarts()[col]; k < pattern.columnStarts()[col + 1];
-           ++k) {
+      for (std::size_t k = pattern.columnStarts()[col]; k < pattern.columnStarts()[col + 1]; ++k) {
         if (pattern.rowIndices()[k] == col) slope[col] += cj == 1.0 ? values[k] : -values[k];
       }
     }

@@ -9,8 +9,6 @@
 #include <bondsim/expr/tree_eval.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -213,9 +211,6 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
     arguments.push_back(reduce(ev.a));
     arguments.push_back(reduce(ev.b));
-    if (std::getenv("BONDSIM_DEBUG_EVENTS"))
-      std::fprintf(stderr, "event %s: a = %s\n", ev.text.c_str(),
-                   expr::toString(arguments[arguments.size() - 2]).c_str());
   }
   // abs stays exact; its kinks in F are roots at which the solver restarts
   for (const Expr& x : compiler::absArguments(residuals)) {
@@ -270,10 +265,10 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   const auto heldValue = [&](const Expr& e) {
-    const Expr lowered = part.explicitLowered.empty()
-                             ? reduce(lowering.lower(e))
-                             : expr::simplify(expr::substitute(reduce(lowering.lower(e)),
-                                                               part.explicitLowered));
+    const Expr lowered =
+        part.explicitLowered.empty()
+            ? reduce(lowering.lower(e))
+            : expr::simplify(expr::substitute(reduce(lowering.lower(e)), part.explicitLowered));
     return unheld.empty() ? lowered : expr::simplify(expr::substitute(lowered, unheld));
   };
   std::vector<Expr> channelValues, outputValues;
@@ -311,7 +306,8 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
     const auto& u = sys.unknowns[reduced.unknowns[p]];
-    if (u.guessed && position.count(p)) info.startGuesses.push_back({u.name, u.component, u.initial});
+    if (u.guessed && position.count(p))
+      info.startGuesses.push_back({u.name, u.component, u.initial});
   }
   info.channels = d.channelNames;
   info.outputs = d.outputNames;

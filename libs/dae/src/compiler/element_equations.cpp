@@ -166,8 +166,8 @@ void ElementBuilder::startGuesses() {
   static const std::string kSuffix = "_start";
   for (const auto& property : el_.component->properties) {
     const std::string& key = property.name;
-    if (key.size() <= kSuffix.size() || key.compare(key.size() - kSuffix.size(), kSuffix.size(),
-                                                    kSuffix) != 0)
+    if (key.size() <= kSuffix.size() ||
+        key.compare(key.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
       continue;
     const std::string local = key.substr(0, key.size() - kSuffix.size());
     const std::string variable = startVariable(local);

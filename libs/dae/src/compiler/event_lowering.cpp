@@ -62,8 +62,8 @@ std::string EventLowering::newSlot() {
 }
 
 Expr EventLowering::makeEvent(EventKind kind, const Expr& a, const Expr& b, const Expr& original,
-                             const std::string& component) {
-  DiscreteEvent ev{kind, a, b, newSlot(), "", "", "", expr::toString(original), component,
+                              const std::string& component) {
+  DiscreteEvent ev{kind,          a, b, newSlot(), "", "", "", expr::toString(original), component,
                    roots_.size(), 2};
   const Expr v = Expr::variable(ev.value);
   switch (kind) {
@@ -98,9 +98,9 @@ Expr EventLowering::lower(const Expr& e, const std::string& component) {
   std::vector<Expr> args;
   for (const Expr& a : e.args()) args.push_back(lower(a, component));
   const Op op = e.op();
-  const bool discontinuous = op == Op::Mod || op == Op::Floor || op == Op::Sign ||
-                             op == Op::Lt || op == Op::Le || op == Op::Gt || op == Op::Ge ||
-                             op == Op::Min || op == Op::Max;
+  const bool discontinuous = op == Op::Mod || op == Op::Floor || op == Op::Sign || op == Op::Lt ||
+                             op == Op::Le || op == Op::Gt || op == Op::Ge || op == Op::Min ||
+                             op == Op::Max;
   Expr result = Expr::make(op, args);
   if (discontinuous && !isConstantTree(result)) {
     // one event per distinct operation
@@ -116,9 +116,7 @@ Expr EventLowering::lower(const Expr& e, const std::string& component) {
     if (!found) {
       const Expr& a = args[0];
       const Expr b = args.size() > 1 ? args[1] : Expr::constant(0.0);
-      const auto event = [&](EventKind kind) {
-        return makeEvent(kind, a, b, result, component_);
-      };
+      const auto event = [&](EventKind kind) { return makeEvent(kind, a, b, result, component_); };
       switch (op) {
         case Op::Mod:
           replacement = a - b * event(EventKind::Mod);

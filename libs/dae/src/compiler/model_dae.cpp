@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 
+#include "../number_format.h"
 #include "algebraic_start.h"
 #include "compiled_data.h"
 #include "event_modes.h"
-#include "../number_format.h"
 
 namespace bondsim::dae {
 
@@ -173,18 +171,12 @@ bool ModelDae::settleModes(double t, std::span<double> w, std::span<double> wdot
       bool sticks = false;
       // a root IDA found on interpolated values may leave consistent values a little off zero:
       // it is on the boundary within the interpolation's accuracy
-      const double reach = fired.empty() || !fired[k] ? band : std::max(band, compiler::rootReach(s.a[k], s.b[k]));
+      const double reach =
+          fired.empty() || !fired[k] ? band : std::max(band, compiler::rootReach(s.a[k], s.b[k]));
       v = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k], reach, sticks);
       const double newBand = sticks ? compiler::stickingBand(s.a[k], s.b[k]) : 0.0;
       if (v != before || (newBand == 0.0) != (band == 0.0)) changed = true;
       band = newBand;
-    }
-    if (std::getenv("BONDSIM_DEBUG_EVENTS")) {
-      std::fprintf(stderr, "settle t=%.17g it=%d:", t, iteration);
-      for (std::size_t k = 0; k < d.events.size(); ++k)
-        std::fprintf(stderr, " [%s a=%g ad=%g v=%g h=%g]", d.events[k].text.c_str(), s.a[k], s.aDot[k],
-                     slots_[d.events[k].value], d.events[k].band ? slots_[d.events[k].band] : 0.0);
-      std::fprintf(stderr, "\n");
     }
     if (!changed) return changedAny;
     changedAny = true;
@@ -358,7 +350,8 @@ RootResponse ModelDae::onRoot(double t, std::span<const int> found, std::span<do
     std::vector<bool> fired(d.events.size(), false);
     for (std::size_t k = 0; k < d.events.size(); ++k) {
       const auto& ev = d.events[k];
-      for (std::size_t r = 0; r < ev.roots; ++r) fired[k] = fired[k] || found[ev.firstRoot + r] != 0;
+      for (std::size_t r = 0; r < ev.roots; ++r)
+        fired[k] = fired[k] || found[ev.firstRoot + r] != 0;
     }
     changed = settleModes(t, w, wdot, false, fired) || changed;
   }
@@ -389,8 +382,8 @@ bool ModelDae::eventDue(double t, std::span<const double> w, std::span<const dou
     const auto& ev = d.events[k];
     if (!compiler::isSwitchKind(ev.kind)) continue;
     bool sticks = false;
-    const double mode = compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k],
-                                                 slots_[ev.band], sticks);
+    const double mode =
+        compiler::rightLimitMode(ev, s.a[k], s.b[k], s.aDot[k], s.bDot[k], slots_[ev.band], sticks);
     if (mode != slots_[ev.value]) return true;
   }
   return false;

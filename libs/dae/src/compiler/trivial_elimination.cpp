@@ -237,8 +237,8 @@ void guessFromElimination(FlatSystem& system, const ReducedSystem& reduced,
     if (x == system.unknownIndex.end()) continue;
     FlatUnknown& unknown = system.unknowns[x->second];
     if (unknown.differential || unknown.guessed) continue;
-    const Expr e = expr::simplify(
-        expr::substitute(expr::simplify(expr::substitute(value, direct)), known));
+    const Expr e =
+        expr::simplify(expr::substitute(expr::simplify(expr::substitute(value, direct)), known));
     if (e.isConstant() && std::isfinite(e.value())) unknown.initial = e.value();
   }
 }

@@ -121,7 +121,7 @@ class ModelDae : public DaeSystem {
   mutable std::array<std::vector<double>, static_cast<std::size_t>(Tape::kCount)> workspaces_;
   double startTime_ = 0.0;
   long events_ = 0;
-  int burst_ = 0;                 // events at one instant in a row
+  int burst_ = 0;                  // events at one instant in a row
   double lastEventTime_ = -1e300;  // [s]
   bool inputChanged_ = false;
 };
