@@ -33,6 +33,13 @@ bondsim_add_gtest(cli_examples_test
 target_compile_definitions(cli_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_examples_test bondsim-cli)
 
+bondsim_add_gtest(cli_hybrid_test
+  SOURCES cli_hybrid_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_hybrid_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_hybrid_test bondsim-cli)
+
 bondsim_add_gtest(cli_connect_test
   SOURCES cli_connect_test.cpp
   LIBS bondsim_test_support

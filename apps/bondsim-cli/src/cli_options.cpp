@@ -27,6 +27,7 @@ std::string usageText() {
          "                         difference quotients (for benchmarking)\n"
          "  --suppress-alg         no error test on algebraic unknowns (index-2 models)\n"
          "  --no-eliminate         keep trivial equations (alias removal off)\n"
+         "  --event-rows           also a row just before and one just after each event\n"
          "  --out FILE.csv         time, display channels and named outputs, one row per output\n"
          "  --plot FILE.png        x-t plot of the display channels (or the outputs)\n"
          "  --plot-xy X:Y[,X:Y]    plot Y against X instead (names of channels or outputs),\n"

@@ -29,6 +29,7 @@ dae::SolverOptions solverOptions(const bondgraph::Model& model, const RunOptions
   if (o.relTol) s.relativeTolerance = *o.relTol;
   if (o.absTol) s.absoluteTolerance = *o.absTol;
   s.suppressAlgebraicErrorTest = s.suppressAlgebraicErrorTest || o.suppressAlgebraic;
+  s.eventRows = o.eventRows;
   s.jacobian = o.denseJacobian ? dae::JacobianMode::kDenseDifferenceQuotient
                                : dae::JacobianMode::kAnalyticSparseKlu;
   return s;

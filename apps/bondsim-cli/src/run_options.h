@@ -19,6 +19,7 @@ struct RunOptions {
   std::map<std::string, double> overrides;  ///< --set NAME=VALUE
   bool denseJacobian = false;               ///< --jacobian dq-dense
   bool suppressAlgebraic = false;           ///< --suppress-alg: no error test on algebraic unknowns
+  bool eventRows = false;                   ///< --event-rows: a row before and after each event
   bool eliminate = true;                    ///< --no-eliminate turns trivial-equation removal off
   std::string csv;                          ///< --out FILE
   std::string plot;                         ///< --plot FILE
