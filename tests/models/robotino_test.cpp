@@ -97,16 +97,24 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   const std::size_t xc = column(model, "Xc"), yc = column(model, "Yc"), phi = column(model, "phi"),
                     xr = column(model, "Xref"), yr = column(model, "Yref"),
                     pr = column(model, "phiref");
-  double dx = 0.0, dy = 0.0, dphi = 0.0;
+  double dx = 0.0, dy = 0.0, dphi = 0.0, dtangent = 0.0;
+  double tangent = -kPi / 6;  // the rose's exact tangent angle, unwrapped (independent of phiref)
   for (std::size_t i = 0; i < trace.time.size(); ++i) {
+    const Rose r = rose(trace.time[i]);
+    tangent += std::remainder(std::atan2(r.vy, r.vx) - tangent, 2 * kPi);
     if (trace.time[i] < 1.0) continue;
     const auto& o = trace.outputs[i];
     dx = std::max(dx, std::abs(o[xc] - o[xr]));
     dy = std::max(dy, std::abs(o[yc] - o[yr]));
     dphi = std::max(dphi, std::abs(o[phi] - o[pr]));
+    dtangent = std::max(dtangent, std::abs(o[phi] - tangent));
   }
   std::printf("robotino: max |Xc - Xref| %.3g m, |Yc - Yref| %.3g m, |phi - phiref| %.3g rad\n", dx,
               dy, dphi);
+  std::printf("robotino: max |phi - exact tangent angle| %.3g rad\n", dtangent);
+  // measured 2.02e-6 rad: the integrated phiref (eq. 29) carries its own error of about 1.6e-6;
+  // the aim of 1e-6 is open (an exact phiref made the position tracking worse, 4.5e-6 / 1e-5 m)
+  EXPECT_LE(dtangent, 2.5e-6);
   EXPECT_LE(dx, 2e-5);
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
