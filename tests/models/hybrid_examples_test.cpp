@@ -458,5 +458,55 @@ TEST(HybridSemantics, AHeldViewerReplyIsIntegratedAsASampleAndHold) {
   EXPECT_EQ(k, 11);
 }
 
+TEST(HybridSemantics, AnEventOnAnOutputTimeShowsTheValueAfterItBesideAQuadrature) {
+  // the same step with a second, output-only integrator with error-control off: a quadrature,
+  // so the run goes one IDA step at a time and interpolates the rows
+  const std::string xml = R"xml(<?xml version="1.0" encoding="UTF-8"?>
+<bondgraph version="1" name="step_quadrature">
+  <document>
+    <component name="Drive" kind="input" x="0" y="0">
+      <property name="y" value="t &gt;= 0.5 ? 1 : 0"/>
+    </component>
+    <component name="Split" kind="node" x="160" y="0">
+      <port name="u" kind="in" side="left" offset="0.5"/>
+      <port name="a" kind="out" side="right" offset="0.3"/>
+      <port name="b" kind="out" side="right" offset="0.7"/>
+    </component>
+    <component name="Sum" kind="integrator" x="320" y="0"/>
+    <component name="Area" kind="integrator" x="320" y="160">
+      <property name="error-control" value="off"/>
+    </component>
+    <component name="Plot" kind="xt-plot" x="480" y="0">
+      <port name="x" kind="in" side="left" offset="0.3"/>
+      <port name="q" kind="in" side="left" offset="0.7"/>
+    </component>
+    <signal from="Drive.y" to="Split.u"/>
+    <signal from="Split.a" to="Sum.u"/>
+    <signal from="Split.b" to="Area.u"/>
+    <signal from="Sum.y" to="Plot.x"/>
+    <signal from="Area.y" to="Plot.q"/>
+  </document>
+  <output name="drive" expression="Drive.y"/>
+  <output name="sum" expression="Sum.y"/>
+  <output name="area" expression="Area.y"/>
+</bondgraph>
+)xml";
+  const dae::CompiledModel model =
+      dae::compileModel(bondgraph::readModelString(xml, "step_quadrature.bgm"));
+  ASSERT_EQ(model.info().quadratures, 1u);
+  dae::SolverOptions options = shortRun();
+  options.outputInterval = 0.05;
+  int rows = 0;
+  dae::simulate(model, options, [&](const dae::OutputRow& row) {
+    ++rows;
+    const bool on = row.time >= 0.5 - 1e-12;
+    EXPECT_EQ(row.outputs[0], on ? 1.0 : 0.0) << row.time;
+    EXPECT_NEAR(row.outputs[1], on ? row.time - 0.5 : 0.0, 1e-9) << row.time;
+    EXPECT_NEAR(row.outputs[2], on ? row.time - 0.5 : 0.0, 1e-7) << row.time;
+    return true;
+  });
+  EXPECT_EQ(rows, 21);
+}
+
 }  // namespace
 }  // namespace bondsim::models::test

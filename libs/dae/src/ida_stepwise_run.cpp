@@ -84,6 +84,27 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
       const double t = grid.time(k);
       advance(t);
       interpolate(t);
+      // a mode due here that no root reported: restart at t, the row carries the values after
+      // it, and the step past t is discarded
+      if (system_.eventDue(t, wAt, wdotAt)) {
+        std::copy(wAt.begin(), wAt.end(), w().begin());
+        std::copy(wdotAt.begin(), wdotAt.end(), wdot().begin());
+        const RootResponse response =
+            handleEvent(t, k < grid.count ? grid.time(k + 1) : t, result, false, true, output);
+        if (response == RootResponse::kStop) {
+          running = false;
+          break;
+        }
+        result.finalTime = t;
+        restartedAt = t;
+        rewound = true;
+        if (!(options_.eventRows && eventRowTime_ == t))
+          running = output ? output(t, w(), wdot()) : true;
+        ++k;
+        if (running && system_.takeInputChange())
+          handleEvent(t, k <= grid.count ? grid.time(k) : t, result, false, true, OutputCallback{});
+        break;
+      }
       running = output ? output(t, wAt, wdotAt) : true;
       result.finalTime = t;
       ++k;
