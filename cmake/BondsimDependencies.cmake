@@ -3,6 +3,8 @@
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
+# Debian's URDF parser (liburdfdom-dev), used privately by libs/scene's URDF import
+find_package(urdfdom REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 

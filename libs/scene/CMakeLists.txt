@@ -1,8 +1,9 @@
-# scene: the XML element tree, schema, project resolution, kinematics and STL reading
+# scene: the XML element tree, schema, project resolution, kinematics, STL reading, URDF import
 bondsim_add_library(scene
   SOURCES
     src/element.cpp
     src/scene_error.cpp
+    src/xml_text.cpp
     src/xml_reader.cpp
     src/xml_writer.cpp
     src/atomic_file.cpp
@@ -24,4 +25,11 @@ bondsim_add_library(scene
     src/kinematics.cpp
     src/model_ids.cpp
     src/body_mesh.cpp
-  PRIVATE_DEPS pugixml::pugixml Eigen3::Eigen)
+    src/urdf_source.cpp
+    src/urdf_model.cpp
+    src/urdf_pose.cpp
+    src/urdf_meshes.cpp
+    src/urdf_visuals.cpp
+    src/urdf_tree.cpp
+    src/urdf_import.cpp
+  PRIVATE_DEPS pugixml::pugixml Eigen3::Eigen urdfdom::urdfdom_model)

@@ -13,6 +13,7 @@ bondsim_add_gtest(scene_tests
     robotino_model_test.cpp
     model_ids_test.cpp
     body_mesh_test.cpp
+    urdf_import_test.cpp
   LIBS bondsim::scene
   LABELS unit)
 

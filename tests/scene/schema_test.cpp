@@ -120,7 +120,7 @@ const char* kRobot = R"(<?xml version="1.0" encoding="UTF-8"?>
     </assembly>
     <render id="10" ref="9" color="tomato" opacity="0.25"/>
     <probe id="11" name="tip" position="0 0 0.5"/>
-    <joint id="12" name="K"/>
+    <joint id="12" name="K" lower="-1.5" upper="2" effort="30" velocity="1.5" damping="0.2" friction="0.05"/>
     <object name="Wheel" instance="W">
       <base>
         <translate xyz="1 0 0"/>

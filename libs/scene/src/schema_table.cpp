@@ -82,14 +82,21 @@ std::vector<ElementSpec> buildSchemaTable() {
                transformList(),
                false});
   // joints and their link
-  t.push_back({"joint",
-               ElementRole::Nested,
-               "a joint; its link defines the next body frame",
-               {req("id", ValueType::Id, "unique number within the file"),
-                req("name", ValueType::Name, "unique joint name within the file"),
-                opt("value", ValueType::Number, "0", "initial joint value (rad or m)")},
-               frameContent(true),
-               false});
+  t.push_back(
+      {"joint",
+       ElementRole::Nested,
+       "a joint; its link defines the next body frame",
+       {req("id", ValueType::Id, "unique number within the file"),
+        req("name", ValueType::Name, "unique joint name within the file"),
+        opt("value", ValueType::Number, "0", "initial joint value (rad or m)"),
+        opt("lower", ValueType::Number, "", "lower joint limit (rad or m); kept, not enforced"),
+        opt("upper", ValueType::Number, "", "upper joint limit (rad or m); kept, not enforced"),
+        opt("effort", ValueType::Number, "", "largest joint effort (N m or N)"),
+        opt("velocity", ValueType::Number, "", "largest joint speed (rad/s or m/s)"),
+        opt("damping", ValueType::Number, "", "viscous damping (N m s/rad or N s/m)"),
+        opt("friction", ValueType::Number, "", "static friction (N m or N)")},
+       frameContent(true),
+       false});
   t.push_back({"link",
                ElementRole::Nested,
                "pre transforms, drive and post transforms",

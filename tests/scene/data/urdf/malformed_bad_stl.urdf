@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base">
+    <visual>
+      <geometry>
+        <mesh filename="meshes/broken.stl"/>
+      </geometry>
+    </visual>
+  </link>
+</robot>

@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base">
+    <visual>
+      <geometry>
+        <box size="1 inf 1"/>
+      </geometry>
+    </visual>
+  </link>
+</robot>

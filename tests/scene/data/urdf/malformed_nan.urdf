@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="elbow" type="continuous">
+    <parent link="base"/>
+    <child link="arm"/>
+    <origin xyz="0 nan 0"/>
+  </joint>
+</robot>
