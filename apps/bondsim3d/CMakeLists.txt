@@ -22,6 +22,7 @@ add_library(bondsim3d_app STATIC
   src/tree_commands.cpp
   src/tree_editor.cpp
   src/tree_pane.cpp
+  src/urdf_import_command.cpp
   src/xml_highlighter.cpp
   resources/bondsim3d.qrc)
 target_include_directories(bondsim3d_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -10,6 +10,7 @@
 #include "src/main_window.h"
 #include "src/pipe_controller.h"
 #include "src/serve_session.h"
+#include "src/urdf_import_command.h"
 
 int main(int argc, char** argv) {
   using namespace bondsim::viewer;
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   }
 
   // offscreen rendering, probe output and the headless pipe need no QApplication
+  if (!options.importUrdf.empty()) return runImportUrdf(options);
   if (options.serve) return runServe(options);
   if (isHeadless(options)) return runHeadless(options);
 

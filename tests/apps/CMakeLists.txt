@@ -140,3 +140,10 @@ bondsim_add_qtest(bondsim_robotino_test
   SOURCES bondsim_robotino_test.cpp
   LIBS bondsim_modeller_app
   LABELS e2e)
+
+bondsim_add_gtest(bondsim3d_urdf_test
+  SOURCES bondsim3d_urdf_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(bondsim3d_urdf_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_urdf_test bondsim3d)

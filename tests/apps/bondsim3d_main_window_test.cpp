@@ -1,8 +1,10 @@
 #include <QApplication>
+#include <QDir>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QTabWidget>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "bondsim/ui/surface_format.h"
@@ -65,6 +67,7 @@ class MainWindowTest : public QObject {
                           "Open &Project...",
                           "&Open...",
                           "Recent &Files",
+                          "Import &URDF...",
                           "&Save",
                           "Save &As...",
                           "&Undo",
@@ -86,6 +89,39 @@ class MainWindowTest : public QObject {
                           "Probes"}) {
       QVERIFY2(entries.contains(e), e);
     }
+  }
+
+  void importingAUrdfWritesTheRobotAndOpensIt() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTemporaryDir root;
+    QVERIFY(QDir(root.path()).mkdir("Robots"));
+    const QString robot = root.path() + "/Robots/Arm6.xml";
+    QString error;
+    QVERIFY2(
+        window.importUrdf(BONDSIM_SOURCE_DIR "/tests/scene/data/urdf/arm6.urdf", robot, &error),
+        qPrintable(error));
+    QVERIFY(QFileInfo::exists(robot));
+    QCOMPARE(window.documentCount(), 1);
+    QVERIFY(window.activeView() != nullptr);
+    // arm6 has seven visuals (base_link to link6): each is one object in the 3D view
+    QCOMPARE(window.activeView()->actorCount(), 7);
+    QVERIFY(window.xmlPane()->toPlainText().contains("<robot id="));
+    QVERIFY(window.xmlPane()->toPlainText().contains("name=\"Arm6\""));
+  }
+
+  void aRefusedUrdfOpensNothingAndSaysWhy() {
+    MainWindow window;
+    QTemporaryDir root;
+    QVERIFY(QDir(root.path()).mkdir("Robots"));
+    const QString robot = root.path() + "/Robots/Bad.xml";
+    QString error;
+    QVERIFY(!window.importUrdf(BONDSIM_SOURCE_DIR "/tests/scene/data/urdf/malformed_loop.urdf",
+                               robot, &error));
+    QVERIFY2(error.contains("malformed_loop.urdf:10: <link name=\"a\">"), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(robot));
+    QCOMPARE(window.documentCount(), 0);
   }
 
   void aBrokenFileIsRefusedWithItsLine() {

@@ -132,7 +132,8 @@ TEST(UrdfImport, VisualOriginsBecomeAssembliesAndMaterialsRenders) {
   EXPECT_EQ(render.attributeOr("ref", ""), place.attributeOr("id", ""));
   EXPECT_EQ(render.attributeOr("color", ""), "1 0.5 0");
   EXPECT_EQ(render.attributeOr("opacity", ""), "0.5");
-  EXPECT_EQ(turn->children[4]->attributeOr("name", ""), "knob");
+  EXPECT_EQ(turn->children[1]->attributeOr("name", ""), "column_1");
+  EXPECT_EQ(turn->children[4]->attributeOr("name", ""), "column_knob");
   EXPECT_EQ(number(*turn->children[4], "radius"), 0.05);
   // rpy (0.1, 0.2, 0.3): translate, then z, y, x rotations in degrees
   const Element& knobPlace = *turn->children[5];
@@ -219,6 +220,15 @@ TEST(UrdfImport, SavedRobotLoadsRoundTripsAndMovesAsTheUrdfSays) {
   kin.update();
   near(kin.probeWorld("Mapping/carriage"), {0.1, 0, 0.35});
   near(kin.probeWorld("Mapping/wheel"), {0.1 - 0.05 * std::sin(0.7), 0.05 * std::cos(0.7), 0.35});
+}
+
+TEST(UrdfImport, ArmWithRpyOriginsRoundTripsByteForByte) {
+  const UrdfImport imported = importUrdf(urdfDir() / "arm6.urdf");
+  const std::string bytes = writeString(*imported.document.root);
+  EXPECT_EQ(writeString(*readString(bytes, "arm6.xml").root), bytes);
+  EXPECT_EQ(imported.document.root->attributeOr("name", ""), "arm6");
+  EXPECT_EQ(imported.movingJoints, 7);
+  EXPECT_EQ(imported.fixedJoints, 2);
 }
 
 TEST(UrdfImport, SameInputAndIdGiveTheSameBytes) {

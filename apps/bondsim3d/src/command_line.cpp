@@ -87,6 +87,14 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
           out.fps > 1000) {
         return "--fps expects a frame rate in (0, 1000], got '" + text + "'";
       }
+    } else if (a == "--import-urdf") {
+      if (auto err = value(out.importUrdf)) return err;
+    } else if (a == "--save") {
+      if (auto err = value(out.save)) return err;
+    } else if (a == "--package-path") {
+      std::string dir;
+      if (auto err = value(dir)) return err;
+      out.packagePaths.push_back(dir);
     } else if (a == "--print-probes") {
       out.printProbes = true;
     } else if (a == "--set") {
@@ -132,6 +140,12 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
       out.files.push_back(a);
     }
   }
+  if (!out.importUrdf.empty() && out.save.empty()) {
+    return "--import-urdf needs --save OUT.xml (e.g. <model root>/Robots/NAME.xml)";
+  }
+  if (out.importUrdf.empty() && (!out.save.empty() || !out.packagePaths.empty())) {
+    return "--save and --package-path go with --import-urdf";
+  }
   return std::nullopt;
 }
 
@@ -156,6 +170,12 @@ std::string usageText() {
          "  --time-stamp                 with --record: burn the simulated time into each frame\n"
          "  --trace PROBE                with --record: draw the path of PROBE, e.g.\n"
          "                               Robotino/center\n"
+         "  --import-urdf FILE.urdf      headless: import a URDF robot (STL meshes) and write\n"
+         "                               it with --save; exit\n"
+         "  --save OUT.xml               with --import-urdf: the robot file, e.g.\n"
+         "                               ROOT/Robots/NAME.xml (meshes go to ROOT/Parts/NAME/)\n"
+         "  --package-path DIR           with --import-urdf: a folder holding the packages of\n"
+         "                               package:// mesh URIs; repeatable\n"
          "  --window-screenshot FILE     grab the whole main window to PNG, exit\n"
          "  --show-xml                   start on the XML Output tab\n"
          "  --size WxH                   image size in pixels (default 800x600)\n"

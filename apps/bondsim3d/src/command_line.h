@@ -28,8 +28,11 @@ struct CommandLine {
   double fps = 20.0;         ///< --fps N: the simulator's frame rate, for the video's time base
   bool timeStamp = false;    ///< --time-stamp: burn the simulated time into recorded frames
   std::string trace;         ///< --trace PROBE: draw that probe's path in recorded frames
-  bool help = false;         ///< --help
-  bool version = false;      ///< --version
+  std::string importUrdf;    ///< --import-urdf FILE.urdf: import a URDF (with --save), headless
+  std::string save;          ///< --save OUT.xml: where --import-urdf writes the robot file
+  std::vector<std::string> packagePaths;  ///< --package-path DIR: where package:// URIs resolve
+  bool help = false;                      ///< --help
+  bool version = false;                   ///< --version
 };
 
 /// Parses argv (without the program name). Returns the error text on a bad

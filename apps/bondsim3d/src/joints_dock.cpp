@@ -62,8 +62,12 @@ void JointsDock::rebuild() {
     slider->setRange(static_cast<int>(-range * kSliderSteps),
                      static_cast<int>(range * kSliderSteps));
     const int row = static_cast<int>(i);
-    grid->addWidget(new QLabel(QString::fromStdString(live->kinematics().jointPath(i))), 2 * row, 0,
-                    1, 2);
+    // a joint without a drive (a URDF fixed joint) is a rigid frame: shown, not editable
+    const bool rigid = live->jointDrive(i) == scene::DriveType::None;
+    const QString path = QString::fromStdString(live->kinematics().jointPath(i));
+    grid->addWidget(new QLabel(rigid ? tr("%1 (fixed)").arg(path) : path), 2 * row, 0, 1, 2);
+    slider->setEnabled(!rigid);
+    spin->setEnabled(!rigid);
     grid->addWidget(slider, 2 * row + 1, 0);
     grid->addWidget(spin, 2 * row + 1, 1);
     connect(slider, &QSlider::valueChanged, spin,

@@ -45,6 +45,10 @@ class MainWindow : public QMainWindow {
   void openSample();
   /// a new unsaved robot, tool, object or project with a machine-generated id
   SceneDocument* newDocument(ModelKind kind);
+  /// imports the URDF `urdfFile` as the robot file `robotFile` (meshes to its model root's
+  /// Parts/), then opens it; package:// URIs resolve through $ROS_PACKAGE_PATH and the URDF's
+  /// folders. False with `error` (file:line: message) when it cannot; nothing is written then
+  bool importUrdf(const QString& urdfFile, const QString& robotFile, QString* error);
   /// saves the active document to `path` (its own path when empty); false with `error`
   bool saveActive(const QString& path, QString* error);
   /// (re)builds the active document's 3D scene from its tree; false with `error`
@@ -136,6 +140,7 @@ class MainWindow : public QMainWindow {
   void refreshTree();
   void openWithDialog(const QString& folderHint);
   void saveWithDialog(bool askName);
+  void importUrdfWithDialog();
   void rememberRecent(const QString& path);
   void fillRecentMenu();
   bool confirmClose(OpenDocument& doc);

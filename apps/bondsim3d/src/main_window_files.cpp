@@ -4,10 +4,13 @@
 #include <QMdiArea>
 #include <QMdiSubWindow>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QProcessEnvironment>
 #include <QSettings>
 #include <QStatusBar>
 
 #include "main_window.h"
+#include "urdf_import_command.h"
 
 namespace bondsim::viewer {
 
@@ -30,6 +33,7 @@ void MainWindow::createFileMenu() {
   recentMenu_ = file->addMenu(tr("Recent &Files"));
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   file->addAction(tr("Open &Sample Scene"), this, &MainWindow::openSample);
+  file->addAction(tr("Import &URDF..."), this, &MainWindow::importUrdfWithDialog);
   file->addSeparator();
   file->addAction(tr("&Save"), this, [this] { saveWithDialog(false); })
       ->setShortcut(QKeySequence::Save);
@@ -86,6 +90,39 @@ void MainWindow::saveWithDialog(bool askName) {
   }
   QString error;
   if (!saveActive(target, &error)) QMessageBox::warning(this, tr("Cannot save"), error);
+}
+
+bool MainWindow::importUrdf(const QString& urdfFile, const QString& robotFile, QString* error) {
+  // ROS's own search path, when it is set
+  std::vector<std::string> packagePaths;
+  const QString ros = QProcessEnvironment::systemEnvironment().value("ROS_PACKAGE_PATH");
+  for (const QString& dir : ros.split(':', Qt::SkipEmptyParts))
+    packagePaths.push_back(dir.toStdString());
+  std::string summary;
+  try {
+    summary = importUrdfFile(urdfFile.toStdString(), robotFile.toStdString(), packagePaths);
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = QString::fromStdString(e.what());
+    return false;
+  }
+  if (!openFile(robotFile, error)) return false;
+  statusBar()->showMessage(QString::fromStdString(summary));
+  return true;
+}
+
+void MainWindow::importUrdfWithDialog() {
+  const QString urdf = QFileDialog::getOpenFileName(this, tr("Import URDF"), QString(),
+                                                    tr("URDF files (*.urdf);;All files (*)"));
+  if (urdf.isEmpty()) return;
+  // the robot file goes to <model root>/Robots/<name>.xml, its meshes to <model root>/Parts/
+  const QString target = QFileDialog::getSaveFileName(
+      this, tr("Save the imported robot as (model root/Robots/NAME.xml)"),
+      QFileInfo(urdf).completeBaseName() + ".xml", tr("Robot files (*.xml)"));
+  if (target.isEmpty()) return;
+  QString error;
+  if (!importUrdf(urdf, target, &error)) {
+    QMessageBox::warning(this, tr("Cannot import URDF"), error);
+  }
 }
 
 void MainWindow::rememberRecent(const QString& path) {

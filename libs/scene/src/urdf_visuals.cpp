@@ -102,13 +102,13 @@ void appendVisuals(Element& frame, const urdf::Link& link, const urdf::ModelInte
     }
     std::unique_ptr<Element> body = bodyOf(*v.geometry, at, meshes);
     const long long bodyId = nextId++;
-    body->attributes.insert(
-        body->attributes.begin(),
-        {{"id", std::to_string(bodyId)},
-         {"name",
-          !v.name.empty() && nameSpec.validate(v.name).empty()
-              ? v.name
-              : link.name + (visuals.size() > 1 ? "_" + std::to_string(i + 1) : std::string())}});
+    // the link's name; with several visuals, the visual's own name (or its number) after it
+    std::string label = link.name;
+    if (visuals.size() > 1) {
+      label += "_" + (nameSpec.validate(v.name).empty() ? v.name : std::to_string(i + 1));
+    }
+    body->attributes.insert(body->attributes.begin(),
+                            {{"id", std::to_string(bodyId)}, {"name", label}});
     frame.appendChild(std::move(body));
     long long shown = bodyId;
     auto assembly = std::make_unique<Element>("assembly");
