@@ -9,34 +9,16 @@
 
 #include "bondsim/scene/kinematics.h"
 #include "bondsim/scene/scene_loader.h"
+#include "probes_json.h"
 #include "run_process.h"
 
 namespace {
 
+using bondsim::testing::parseProbesJson;
 using bondsim::testing::runProcess;
 
 const std::string kRobotino = BONDSIM_SOURCE_DIR "/models/robotino/Projects/Robotino.xml";
 const std::string kArm = BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml";
-
-double number(const std::string& text) {
-  double v = 0.0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  EXPECT_EQ(r.ec, std::errc()) << text;
-  EXPECT_EQ(r.ptr, text.data() + text.size()) << text;
-  return v;
-}
-
-// path -> world position from the app's JSON
-std::map<std::string, std::array<double, 3>> parseProbes(const std::string& json) {
-  std::map<std::string, std::array<double, 3>> out;
-  const std::regex entry(
-      R"re(\{"path": "([^"]+)", "world": \[([^,\]]+), ([^,\]]+), ([^,\]]+)\]\})re");
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    out[(*it)[1]] = {number((*it)[2]), number((*it)[3]), number((*it)[4])};
-  }
-  return out;
-}
 
 // runs the app with --set for every value and checks each probe against Kinematics
 void expectProbesMatch(const std::string& file, const std::map<std::string, double>& values) {
@@ -49,7 +31,7 @@ void expectProbesMatch(const std::string& file, const std::map<std::string, doub
   }
   const auto result = runProcess(BONDSIM3D, args);
   ASSERT_EQ(result.exitCode, 0) << result.output;
-  const auto probes = parseProbes(result.output);
+  const auto probes = parseProbesJson(result.output);
 
   const bondsim::scene::SceneInstance scene = bondsim::scene::loadScene(file);
   bondsim::scene::Kinematics kin(scene);
@@ -79,7 +61,7 @@ TEST(Bondsim3dProbes, RobotinoCentreMovesWithTheChassis) {
   const auto r = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=0.5", "--set",
                                         "Robotino/Y=0.25", "--print-probes"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const auto probes = parseProbes(r.output);
+  const auto probes = parseProbesJson(r.output);
   ASSERT_EQ(probes.count("Robotino/center"), 1u) << r.output;
   // the chassis centre sits at the translations, 3 cm above the floor (the project's base)
   EXPECT_NEAR(probes.at("Robotino/center")[0], 0.5, 1e-15);
@@ -100,7 +82,7 @@ TEST(Bondsim3dProbes, FullPrecisionWhateverTheLocale) {
   ::unsetenv("LC_ALL");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_FALSE(std::regex_search(r.output, std::regex(R"(\d,\d)"))) << r.output;
-  const auto probes = parseProbes(r.output);
+  const auto probes = parseProbesJson(r.output);
   ASSERT_EQ(probes.count("NestedArm/tip"), 1u) << r.output;
   // y = 1.16 sin(0.1) = 0.1158...: printed with seventeen significant digits
   EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(, 0\.1\d{16},)"))) << r.output;

@@ -2,22 +2,23 @@
 // forward kinematics computed here from the URDF's numbers, and malformed input refused cleanly
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
+#include "probes_json.h"
 #include "run_process.h"
+#include "test_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using bondsim::testing::parseProbesJson;
 using bondsim::testing::runProcess;
 
 const fs::path kUrdf = fs::path(BONDSIM_SOURCE_DIR) / "tests" / "scene" / "data" / "urdf";
@@ -116,40 +117,17 @@ std::map<std::string, Vec> linkOrigins(const std::map<std::string, double>& q) {
 
 // ---- the app ----
 
-double number(const std::string& text) {
-  double v = 0.0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  EXPECT_EQ(r.ec, std::errc()) << text;
-  return v;
-}
-
-std::map<std::string, Vec> parseProbes(const std::string& json) {
-  std::map<std::string, Vec> out;
-  const std::regex entry(
-      R"re(\{"path": "([^"]+)", "world": \[([^,\]]+), ([^,\]]+), ([^,\]]+)\]\})re");
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    out[(*it)[1]] = {number((*it)[2]), number((*it)[3]), number((*it)[4])};
-  }
-  return out;
-}
-
 std::string exact(double v) {
   char buffer[64];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
   return std::string(buffer, r.ptr);
 }
 
-// a model root of its own in the temp folder
-struct TempRoot {
-  fs::path path =
-      fs::temp_directory_path() / ("bondsim3d_urdf_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  TempRoot() {
-    fs::remove_all(path);
-    fs::create_directories(path / "Robots");
-  }
-  ~TempRoot() { fs::remove_all(path); }
+// a fresh model root of this test's own
+struct TempRoot : bondsim::testing::ScratchRoot {
+  TempRoot()
+      : ScratchRoot(std::string("bondsim3d_urdf_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
 };
 
 TEST(Bondsim3dUrdf, ImportedArmProbesMatchIndependentForwardKinematics) {
@@ -178,7 +156,7 @@ TEST(Bondsim3dUrdf, ImportedArmProbesMatchIndependentForwardKinematics) {
     }
     const auto r = runProcess(BONDSIM3D, args);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    const auto probes = parseProbes(r.output);
+    const auto probes = parseProbesJson(r.output);
     const auto expected = linkOrigins(q);
     ASSERT_EQ(probes.size(), expected.size()) << r.output;
     for (const auto& [link, p] : expected) {
@@ -204,7 +182,7 @@ TEST(Bondsim3dUrdf, ImportedRobotRendersAndRoundTrips) {
   EXPECT_TRUE(fs::is_regular_file(root.path / "Parts" / "Mapping" / "fin.stl"));
   const auto probes = runProcess(BONDSIM3D, {"--project", robot, "--print-probes"});
   ASSERT_EQ(probes.exitCode, 0) << probes.output;
-  EXPECT_EQ(parseProbes(probes.output).size(), 5u) << probes.output;
+  EXPECT_EQ(parseProbesJson(probes.output).size(), 5u) << probes.output;
 }
 
 struct Refused {

@@ -14,7 +14,7 @@ bondsim_add_gtest(scene_tests
     model_ids_test.cpp
     body_mesh_test.cpp
     urdf_import_test.cpp
-  LIBS bondsim::scene
+  LIBS bondsim::scene bondsim_test_support
   LABELS unit)
 
 # the checked-in Robotino parts and scene files are what the generator writes

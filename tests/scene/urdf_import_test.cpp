@@ -2,12 +2,9 @@
 #include "bondsim/scene/urdf_import.h"
 
 #include <cmath>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "bondsim/scene/kinematics.h"
 #include "bondsim/scene/scene_loader.h"
@@ -15,6 +12,7 @@
 #include "bondsim/scene/values.h"
 #include "bondsim/scene/xml_reader.h"
 #include "bondsim/scene/xml_writer.h"
+#include "test_files.h"
 #include "test_paths.h"
 
 namespace bondsim::scene {
@@ -26,24 +24,12 @@ fs::path urdfDir() {
   return test::dataRoot() / "urdf";
 }
 
-// a fresh model root in the temp folder, removed at the end of the test
-struct TempRoot {
-  fs::path path =
-      fs::temp_directory_path() / ("bondsim_urdf_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  TempRoot() {
-    fs::remove_all(path);
-    fs::create_directories(path / "Robots");
-  }
-  ~TempRoot() { fs::remove_all(path); }
+// a fresh model root of this test's own
+struct TempRoot : testing::ScratchRoot {
+  TempRoot()
+      : ScratchRoot(std::string("bondsim_urdf_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
 };
-
-std::string readBytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // the first element of `tag` with attribute name = `name` in the subtree of `e`
 const Element* find(const Element& e, const std::string& tag, const std::string& name) {
@@ -169,7 +155,7 @@ TEST(UrdfImport, MeshesAreCopiedOnceAndNonUniformScalesBaked) {
   const UrdfImport imported = importMapping();
   ASSERT_EQ(imported.meshes.size(), 3u);
   EXPECT_EQ(imported.meshes[0].part, "Mapping/wedge.stl");
-  EXPECT_EQ(imported.meshes[0].bytes, readBytes(urdfDir() / "meshes" / "wedge.stl"));
+  EXPECT_EQ(imported.meshes[0].bytes, testing::readText(urdfDir() / "meshes" / "wedge.stl"));
   EXPECT_EQ(imported.meshes[1].part, "Mapping/wedge_2.stl");
   EXPECT_EQ(imported.meshes[2].part, "Mapping/fin.stl");
   EXPECT_EQ(imported.meshes[2].source,
@@ -197,7 +183,7 @@ TEST(UrdfImport, SavedRobotLoadsRoundTripsAndMovesAsTheUrdfSays) {
   EXPECT_TRUE(fs::is_regular_file(root.path / "Parts" / "Mapping" / "wedge_2.stl"));
   EXPECT_TRUE(fs::is_regular_file(root.path / "Parts" / "Mapping" / "fin.stl"));
   // byte-identical after reading and writing again
-  const std::string bytes = readBytes(file);
+  const std::string bytes = testing::readText(file);
   EXPECT_EQ(writeString(*readFile(file).root), bytes);
   EXPECT_EQ(bytes.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<robot id=\"4242\"", 0), 0u);
 

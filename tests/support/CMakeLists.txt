@@ -1,4 +1,4 @@
 #helpers shared by tests : running a child process and capturing its output
-add_library(bondsim_test_support STATIC run_process.cpp test_files.cpp)
+add_library(bondsim_test_support STATIC run_process.cpp test_files.cpp probes_json.cpp)
     target_include_directories(bondsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
         bondsim_target_defaults(bondsim_test_support)

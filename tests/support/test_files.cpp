@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace bondsim::testing {
 
 std::string readText(const std::string& file) {
@@ -24,6 +26,17 @@ std::vector<std::vector<double>> readCsvRows(const std::string& file) {
     rows.push_back(values);
   }
   return rows;
+}
+
+ScratchRoot::ScratchRoot(const std::string& name)
+    : path(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
+  std::filesystem::remove_all(path);
+  std::filesystem::create_directories(path / "Robots");
+}
+
+ScratchRoot::~ScratchRoot() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path, ignored);
 }
 
 }  // namespace bondsim::testing
