@@ -147,3 +147,12 @@ bondsim_add_gtest(bondsim3d_urdf_test
   LABELS e2e)
 target_compile_definitions(bondsim3d_urdf_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim3d_urdf_test bondsim3d)
+
+bondsim_add_gui_gtest(arm3_connected_test
+  SOURCES arm3_connected_test.cpp
+  LIBS bondsim_test_support
+  LABELS ipc e2e)
+target_compile_definitions(arm3_connected_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(arm3_connected_test bondsim-cli bondsim3d)

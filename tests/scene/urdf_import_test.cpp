@@ -217,6 +217,18 @@ TEST(UrdfImport, ArmWithRpyOriginsRoundTripsByteForByte) {
   EXPECT_EQ(imported.fixedJoints, 2);
 }
 
+TEST(UrdfImport, TheArm3RobotFileIsItsUrdfImported) {
+  // models/arm3/Robots/Arm3.xml is what --import-urdf makes of models/arm3/urdf/arm3.urdf
+  const fs::path root = fs::path(BONDSIM_SOURCE_DIR) / "models" / "arm3";
+  const Document committed = readFile(root / "Robots" / "Arm3.xml");
+  UrdfImportOptions options;
+  options.modelName = "Arm3";
+  options.modelId = parseInteger(committed.root->attributeOr("id", "")).value_or(0);
+  const UrdfImport imported = importUrdf(root / "urdf" / "arm3.urdf", options);
+  EXPECT_EQ(writeString(*imported.document.root), testing::readText(root / "Robots" / "Arm3.xml"));
+  EXPECT_TRUE(imported.meshes.empty());
+}
+
 TEST(UrdfImport, SameInputAndIdGiveTheSameBytes) {
   EXPECT_EQ(writeString(*importMapping().document.root),
             writeString(*importMapping().document.root));
