@@ -14,6 +14,7 @@
 #include "bondsim/scene/scene_loader.h"
 #include "bondsim/scene/schema.h"
 #include "bondsim/scene/stl_mesh.h"
+#include "bondsim/scene/urdf_import.h"
 #include "bondsim/scene/values.h"
 #include "bondsim/scene/xml_reader.h"
 #include "bondsim/scene/xml_writer.h"
