@@ -2,6 +2,7 @@
 #include "bondsim/scene/urdf_import.h"
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -173,6 +174,29 @@ TEST(UrdfImport, MeshesAreCopiedOnceAndNonUniformScalesBaked) {
   // the second corner of the first facet is (0, 1, 0) in the file
   EXPECT_NEAR(scaled.triangles[0].vertices[1].y, 0.2, 1e-7);
   EXPECT_NEAR(scaled.triangles[0].vertices[1].x, 0.0, 1e-7);
+}
+
+TEST(UrdfImport, PackageUrisResolveInAPackageFolderItselfAndAroundTheUrdf) {
+  // a search path entry that is the package folder itself (with a trailing '/')
+  UrdfImportOptions options;
+  options.packagePaths = {(urdfDir() / "packages" / "test_description").string() + "/"};
+  EXPECT_EQ(
+      importUrdf(urdfDir() / "mapping.urdf", options).meshes.at(2).source.lexically_normal(),
+      (urdfDir() / "packages" / "test_description" / "meshes" / "fin.stl").lexically_normal());
+  // no search path: the ROS layout PKG/urdf/robot.urdf finds PKG among the URDF's folders
+  TempRoot root;
+  const fs::path package = root.path / "test_description";
+  fs::create_directories(package / "urdf");
+  fs::create_directories(package / "meshes");
+  fs::copy_file(urdfDir() / "meshes" / "wedge.stl", package / "meshes" / "fin.stl");
+  std::ofstream(package / "urdf" / "one.urdf")
+      << "<robot name=\"one\"><link name=\"base\"><visual><geometry>"
+         "<mesh filename=\"package://test_description/meshes/fin.stl\"/>"
+         "</geometry></visual></link></robot>\n";
+  const UrdfImport imported = importUrdf(package / "urdf" / "one.urdf");
+  ASSERT_EQ(imported.meshes.size(), 1u);
+  EXPECT_EQ(imported.meshes[0].source, package / "meshes" / "fin.stl");
+  EXPECT_EQ(imported.meshes[0].part, "one/fin.stl");
 }
 
 TEST(UrdfImport, SavedRobotLoadsRoundTripsAndMovesAsTheUrdfSays) {

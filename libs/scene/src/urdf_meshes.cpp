@@ -76,7 +76,9 @@ fs::path UrdfMeshes::resolve(const std::string& uri, const std::string& where) c
   std::vector<fs::path> candidates;
   for (const fs::path& dir : packagePaths_) {
     candidates.push_back(dir / package / inside);
-    if (fs::absolute(dir).lexically_normal().filename() == package) {
+    fs::path named = fs::absolute(dir).lexically_normal();
+    if (!named.has_filename()) named = named.parent_path();  // "DIR/"
+    if (named.filename() == package) {
       candidates.push_back(dir / inside);
     }
   }
