@@ -13,7 +13,8 @@ bondsim_add_gtest(scene_tests
     robotino_model_test.cpp
     model_ids_test.cpp
     body_mesh_test.cpp
-  LIBS bondsim::scene
+    urdf_import_test.cpp
+  LIBS bondsim::scene bondsim_test_support
   LABELS unit)
 
 # the checked-in Robotino parts and scene files are what the generator writes
