@@ -20,15 +20,12 @@ bondsim_add_gtest(ipc_tests
     channel_process_test.cpp
     stale_channel_test.cpp
     poisoned_channel_test.cpp
+    channel_owner_test.cpp
     peer_test.cpp
     shape_check_test.cpp
-  LIBS bondsim_ipc_test_support Boost::headers Threads::Threads rt
+  LIBS bondsim_ipc_test_support Threads::Threads
   LABELS ipc)
-# the poison test includes Boost.Interprocess itself, so it must see the library's lock settings
-target_compile_definitions(ipc_tests PRIVATE
-  IPC_PEER_PATH="$<TARGET_FILE:ipc_peer>"
-  BOOST_INTERPROCESS_ENABLE_TIMEOUT_WHEN_LOCKING
-  BOOST_INTERPROCESS_TIMEOUT_WHEN_LOCKING_DURATION_MS=300)
+target_compile_definitions(ipc_tests PRIVATE IPC_PEER_PATH="$<TARGET_FILE:ipc_peer>")
 add_dependencies(ipc_tests ipc_peer)
 
 # the session layer (ViewerLink, SimulatorLink, FramePacer): a fake scene shared by the tests
@@ -55,6 +52,7 @@ bondsim_add_gtest(ipc_link_tests
     pacer_session_pacing_test.cpp
     link_viewer_lost_test.cpp
     link_simulator_lost_test.cpp
+    killed_in_queue_test.cpp
   LIBS bondsim_ipc_link_test_support Threads::Threads
   LABELS ipc)
 target_compile_definitions(ipc_link_tests PRIVATE

@@ -138,6 +138,34 @@ TEST(Channel, ResetIsForTheOwnerAndDropsQueuedMessages) {
   EXPECT_EQ(owner.receive(milliseconds(100)), text("new"));
 }
 
+TEST(Channel, ConcurrentWritersLoseNothingAndKeepEachOnesOrder) {
+  const std::string name = testing::uniqueChannelName("many");
+  Channel owner = Channel::createOwner(name, ChannelOptions{64, 8});
+  constexpr int kWriters = 3;
+  constexpr int kEach = 5000;
+  std::vector<std::thread> writers;
+  for (int w = 0; w < kWriters; ++w) {
+    writers.emplace_back([&name, w] {
+      Channel client = Channel::openClient(name, milliseconds(1000));
+      for (int i = 0; i < kEach; ++i) {
+        if (!client.send(text(std::to_string(w) + ":" + std::to_string(i)), milliseconds(5000)))
+          return;
+      }
+    });
+  }
+  std::vector<int> next(kWriters, 0);
+  for (int n = 0; n < kWriters * kEach; ++n) {
+    const auto message = owner.receive(milliseconds(5000));
+    ASSERT_TRUE(message.has_value()) << "message " << n << " never came";
+    const std::string s(reinterpret_cast<const char*>(message->data()), message->size());
+    const int w = std::stoi(s.substr(0, s.find(':')));
+    ASSERT_EQ(std::stoi(s.substr(s.find(':') + 1)), next[w]) << "writer " << w;
+    ++next[w];
+  }
+  for (std::thread& t : writers) t.join();
+  EXPECT_EQ(owner.receive(milliseconds(0)), std::nullopt);
+}
+
 TEST(Channel, MovedFromChannelRefusesUse) {
   Channel owner = Channel::createOwner(testing::uniqueChannelName("moved"));
   Channel other = std::move(owner);

@@ -1,5 +1,6 @@
 // the viewer link's error paths, driven in this process by a raw client channel
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -121,6 +122,45 @@ TEST(LinkViewerErrors, HelloFromADeadPidIsRefused) {
   EXPECT_EQ(report.errors, std::vector<std::string>{"the hello's pid " + std::to_string(child) +
                                                     " is not a running process"});
   EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
+}
+
+// the refusal of a hello that names `pid`: the report's only error, and the viewer's state
+std::vector<std::string> refusalOf(int pid) {
+  Fixture f(fakeHandlers(ownHello()));
+  Hello hello = ownHello();
+  hello.pid = pid;
+  post(f.client, hello);
+  EXPECT_TRUE(f.viewer.poll(kWait));
+  const auto report = std::get<BindingReport>(next(f.client));
+  EXPECT_FALSE(report.ok);
+  EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
+  return report.errors;
+}
+
+TEST(LinkViewerErrors, HelloFromPidOneIsRefused) {
+  EXPECT_EQ(refusalOf(1), std::vector<std::string>{"the hello's pid 1 is init, not a simulator"});
+}
+
+TEST(LinkViewerErrors, HelloFromAnotherUsersPidIsRefused) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to start a process of another user";
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (::setuid(65534) != 0) ::_exit(1);  // nobody
+    ::close(ready[1]);                     // tells the parent the uid is changed
+    ::pause();
+    ::_exit(0);
+  }
+  ::close(ready[1]);
+  char c = 0;
+  (void)!::read(ready[0], &c, 1);
+  ::close(ready[0]);
+  EXPECT_EQ(refusalOf(child), std::vector<std::string>{"the hello's pid " + std::to_string(child) +
+                                                       " belongs to another user (uid 65534)"});
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
 }
 
 TEST(LinkViewerErrors, RepeatedHelloIsAnsweredAgain) {

@@ -1,79 +1,93 @@
-// a peer that dies holding a queue's internal mutex: our call throws after the lock timeout
-// (BOOST_INTERPROCESS_TIMEOUT_WHEN_LOCKING_DURATION_MS) instead of hanging, and the owner recovers
+// a peer that dies inside a queue's critical section (the BONDSIM_IPC_TEST_HOOK hook aborts it
+// between claiming a slot and filling or freeing it): no call hangs, the reader's receive throws
+// after the stall limit, and the owner recovers with reset()
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <boost/interprocess/ipc/message_queue.hpp>
-#include <boost/interprocess/mapped_region.hpp>
-#include <boost/interprocess/shared_memory_object.hpp>
+#include <cstdlib>
 
 #include "bondsim/ipc/channel.h"
-#include "bondsim/ipc/channel_name.h"
 #include "frame_pattern.h"
 
 namespace bondsim::ipc {
 namespace {
 
-namespace bip = boost::interprocess;
 using std::chrono::milliseconds;
+using Clock = std::chrono::steady_clock;
 
-// a child maps the queue and dies with its internal mutex locked, as if killed mid-send
-void dieHoldingTheLock(const std::string& queue) {
+const std::vector<std::byte> kA{std::byte{0xA}};
+const std::vector<std::byte> kB{std::byte{0xB}};
+
+// a child opens the channel as a client, sends `before` messages normally and aborts inside
+// the next send (hook "send") or inside its first receive (hook "receive")
+void clientDiesInside(const std::string& name, const std::string& hook, int before) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    bip::shared_memory_object shm(bip::open_only, queue.c_str(), bip::read_write);
-    bip::mapped_region region(shm, bip::read_write);
-    using Header = bip::ipcdetail::mq_hdr_t<bip::offset_ptr<void>>;
-    using Segment =
-        bip::ipcdetail::managed_open_or_create_impl<bip::shared_memory_object, 0, true, false>;
-    auto* header = reinterpret_cast<Header*>(static_cast<char*>(region.get_address()) +
-                                             Segment::ManagedOpenOrCreateUserOffset);
-    header->m_mutex.lock();
-    ::_exit(0);
+    ::setenv("BONDSIM_IPC_TEST_HOOK", (hook + ":" + std::to_string(before + 1) + ":abort").c_str(),
+             1);
+    try {
+      Channel client = Channel::openClient(name, milliseconds(1000));
+      for (int i = 0; i <= before; ++i) (void)client.send(kA, milliseconds(100));
+      (void)client.receive(milliseconds(1000));
+    } catch (...) {
+    }
+    ::_exit(1);  // the hook should have aborted before this
   }
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT) << "the hook did not fire";
 }
 
-TEST(PoisonedChannel, LockLeftByADeadPeerThrowsAndPoisons) {
+TEST(PoisonedChannel, MessageLeftHalfWrittenPoisonsAfterTheStallLimit) {
   const std::string name = testing::uniqueChannelName("poison");
   Channel owner = Channel::createOwner(name);
-  Channel client = Channel::openClient(name, milliseconds(1000));
-  dieHoldingTheLock(queueNames(name).toOwner);
-
-  const auto start = std::chrono::steady_clock::now();
+  clientDiesInside(name, "send", 1);
+  // what the writer finished before dying is delivered
+  EXPECT_EQ(owner.receive(milliseconds(1000)), kA);
+  const auto start = Clock::now();
   try {
     (void)owner.receive(milliseconds(5000));
     FAIL() << "expected ChannelError";
   } catch (const ChannelError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("channel '" + name + "': receive failed ("), std::string::npos) << what;
-    EXPECT_NE(what.find("owner died without unlocking?"), std::string::npos) << what;
-    EXPECT_NE(what.find("poisoned until reset()"), std::string::npos) << what;
+    EXPECT_EQ(std::string(e.what()),
+              "channel '" + name +
+                  "': receive failed (a writer left a message half written for 500 ms: it died "
+                  "or stopped mid-message); the channel is poisoned until reset()");
   }
-  // it returned because of the lock timeout, not the 5 s receive timeout
-  EXPECT_GE(std::chrono::steady_clock::now() - start, milliseconds(300));
+  // it gave up because of the stall limit, not the 5 s receive timeout
+  EXPECT_GE(Clock::now() - start, milliseconds(500));
+  EXPECT_LT(Clock::now() - start, milliseconds(5000));
   EXPECT_TRUE(owner.poisoned());
   try {
-    (void)owner.send(std::vector<std::byte>{std::byte{1}}, milliseconds(10));
+    (void)owner.send(kB, milliseconds(10));
     FAIL() << "expected ChannelError";
   } catch (const ChannelError& e) {
     EXPECT_EQ(std::string(e.what()),
               "channel '" + name + "' is poisoned by an earlier failure; call reset()");
   }
-  // the client's send goes to the same locked queue
-  EXPECT_THROW((void)client.send(std::vector<std::byte>{std::byte{2}}, milliseconds(10)),
-               ChannelError);
-  EXPECT_TRUE(client.poisoned());
-
   owner.reset();
   EXPECT_FALSE(owner.poisoned());
   Channel fresh = Channel::openClient(name, milliseconds(1000));
-  ASSERT_TRUE(fresh.send(std::vector<std::byte>{std::byte{3}}, milliseconds(100)));
-  EXPECT_EQ(owner.receive(milliseconds(100)), std::vector<std::byte>{std::byte{3}});
+  ASSERT_TRUE(fresh.send(kB, milliseconds(100)));
+  EXPECT_EQ(owner.receive(milliseconds(100)), kB);
+}
+
+TEST(PoisonedChannel, SlotLeftTakenByADeadReaderNeverBlocksTheWriter) {
+  const std::string name = testing::uniqueChannelName("taken");
+  Channel owner = Channel::createOwner(name, ChannelOptions{16, 2});
+  ASSERT_TRUE(owner.send(kA, milliseconds(100)));
+  clientDiesInside(name, "receive", 0);  // takes kA and dies before freeing its slot
+  // one slot is still free; then the queue is full for good, and send says so in time
+  EXPECT_TRUE(owner.send(kB, milliseconds(100)));
+  const auto start = Clock::now();
+  EXPECT_FALSE(owner.send(kB, milliseconds(200)));
+  EXPECT_GE(Clock::now() - start, milliseconds(200));
+  owner.reset();
+  Channel fresh = Channel::openClient(name, milliseconds(1000));
+  ASSERT_TRUE(owner.send(kB, milliseconds(100)));
+  EXPECT_EQ(fresh.receive(milliseconds(100)), kB);
 }
 
 }  // namespace

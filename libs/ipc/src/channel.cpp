@@ -1,21 +1,25 @@
 #include "bondsim/ipc/channel.h"
 
 #include <algorithm>
-#include <boost/interprocess/ipc/message_queue.hpp>
 #include <string>
 #include <thread>
 
 #include "bondsim/ipc/channel_name.h"
+#include "channel_owner.h"
 #include "queue_access.h"
 
 namespace bondsim::ipc {
-
-namespace bip = boost::interprocess;
 
 namespace {
 
 constexpr std::size_t kLargestMessageAllowed = 16u * 1024u * 1024u;
 constexpr std::size_t kLargestCapacityAllowed = 4096;
+// a slot claimed and left unfilled this long means its writer died or stopped mid-message
+constexpr std::chrono::milliseconds kStallLimit{500};
+
+detail::RingQueue::Clock::time_point after(std::chrono::milliseconds timeout) {
+  return detail::RingQueue::Clock::now() + std::max(timeout, std::chrono::milliseconds(0));
+}
 
 }  // namespace
 
@@ -24,20 +28,18 @@ struct Channel::Impl {
   ChannelRole role = ChannelRole::Client;
   QueueNames queues;
   ChannelOptions options;
-  std::unique_ptr<bip::message_queue> incoming;  // the peer writes, we read
-  std::unique_ptr<bip::message_queue> outgoing;  // we write, the peer reads
-  std::vector<std::byte> buffer;                 // receive buffer, incoming's max message size
+  std::unique_ptr<detail::RingQueue> incoming;  // the peer writes, we read
+  std::unique_ptr<detail::RingQueue> outgoing;  // we write, the peer reads
   bool poisoned = false;
   std::uint64_t toOwnerIdentity = 0;   // owner: the queues it created, so that it never
   std::uint64_t toClientIdentity = 0;  // removes a later owner's queues of the same name
 
-  // a queue call threw: the only cause left after our own checks is a lock left held by a
-  // dead peer (or a corrupted queue), so nothing on these queues can be trusted any more
-  [[noreturn]] void poison(const char* operation, const bip::interprocess_exception& e) {
+  // the next message can never arrive (its writer died or stopped mid-message, or the queue
+  // is damaged), so nothing on these queues can be trusted any more
+  [[noreturn]] void poison(const std::string& why) {
     poisoned = true;
-    throw ChannelError("channel '" + name + "': " + operation + " failed (" + e.what() +
-                       "); the peer probably died holding the queue lock, so the channel is "
-                       "poisoned" +
+    throw ChannelError("channel '" + name + "': receive failed (" + why +
+                       "); the channel is poisoned" +
                        (role == ChannelRole::Owner ? " until reset()" : "; reconnect"));
   }
 
@@ -87,9 +89,8 @@ Channel Channel::openClient(std::string_view name, std::chrono::milliseconds tim
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  impl->options.maxMessageBytes = impl->outgoing->get_max_msg_size();
-  impl->options.capacity = impl->outgoing->get_max_msg();
-  impl->buffer.resize(impl->incoming->get_max_msg_size());
+  impl->options.maxMessageBytes = impl->outgoing->maxMessageBytes();
+  impl->options.capacity = impl->outgoing->capacity();
   return Channel(std::move(impl));
 }
 
@@ -111,10 +112,10 @@ Channel::~Channel() {
   if (impl_->role != ChannelRole::Owner) return;
   // remove our own queues only: a newer owner may have taken the name over
   if (detail::queueIdentity(impl_->queues.toOwner) == impl_->toOwnerIdentity) {
-    bip::message_queue::remove(impl_->queues.toOwner.c_str());
+    detail::removeQueue(impl_->queues.toOwner);
   }
   if (detail::queueIdentity(impl_->queues.toClient) == impl_->toClientIdentity) {
-    bip::message_queue::remove(impl_->queues.toClient.c_str());
+    detail::removeQueue(impl_->queues.toClient);
   }
 }
 
@@ -131,29 +132,25 @@ bool Channel::send(std::span<const std::byte> message, std::chrono::milliseconds
                        " bytes exceeds the limit of " + std::to_string(s.options.maxMessageBytes) +
                        " bytes");
   }
-  try {
-    return s.outgoing->timed_send(message.data(), message.size(), 0,
-                                  detail::deadlineAfter(timeout));
-  } catch (const bip::interprocess_exception& e) {
-    s.poison("send", e);
-  }
+  return s.outgoing->send(message, after(timeout));
 }
 
 std::optional<std::vector<std::byte>> Channel::receive(std::chrono::milliseconds timeout) {
   Impl& s = impl();
   s.checkUsable();
-  bip::message_queue::size_type received = 0;
-  unsigned int priority = 0;
-  try {
-    if (!s.incoming->timed_receive(s.buffer.data(), s.buffer.size(), received, priority,
-                                   detail::deadlineAfter(timeout))) {
+  std::vector<std::byte> message;
+  switch (s.incoming->receive(message, after(timeout), kStallLimit)) {
+    case detail::Take::Taken:
+      return message;
+    case detail::Take::TimedOut:
       return std::nullopt;
-    }
-  } catch (const bip::interprocess_exception& e) {
-    s.poison("receive", e);
+    case detail::Take::Stalled:
+      s.poison("a writer left a message half written for " + std::to_string(kStallLimit.count()) +
+               " ms: it died or stopped mid-message");
+    case detail::Take::Corrupt:
+      break;
   }
-  const auto size = std::min<std::size_t>(received, s.buffer.size());
-  return std::vector<std::byte>(s.buffer.begin(), s.buffer.begin() + static_cast<long>(size));
+  s.poison("the next message of the queue has an impossible size: the queue is damaged");
 }
 
 void Channel::reset() {
@@ -163,19 +160,21 @@ void Channel::reset() {
   }
   s.incoming.reset();
   s.outgoing.reset();
-  // remove first: open_or_create would silently reuse a stale or poisoned queue
-  removeStaleChannel(s.name);
+  // refuse a name another live viewer serves; then remove stale (or our own old) queues first,
+  // as a reused queue could hold a stale message or a slot a dead peer left half written
+  detail::claimChannel(s.name);
+  detail::removeQueue(s.queues.toOwner);
+  detail::removeQueue(s.queues.toClient);
   s.incoming = detail::createQueue(s.queues.toOwner, s.options);
   try {
     s.outgoing = detail::createQueue(s.queues.toClient, s.options);
   } catch (...) {
     s.incoming.reset();
-    removeStaleChannel(s.name);
+    detail::removeQueue(s.queues.toOwner);
     throw;
   }
   s.toOwnerIdentity = detail::queueIdentity(s.queues.toOwner);
   s.toClientIdentity = detail::queueIdentity(s.queues.toClient);
-  s.buffer.assign(s.options.maxMessageBytes, std::byte{0});
   s.poisoned = false;
 }
 

@@ -2,10 +2,11 @@
 
 #include <unistd.h>
 
-#include <boost/interprocess/ipc/message_queue.hpp>
 #include <cstdlib>
 
 #include "bondsim/ipc/channel_error.h"
+#include "channel_owner.h"
+#include "queue_access.h"
 
 namespace bondsim::ipc {
 
@@ -53,9 +54,10 @@ QueueNames queueNames(std::string_view name) {
 
 bool removeStaleChannel(std::string_view name) {
   const QueueNames names = queueNames(name);
+  if (detail::liveOwner(name)) return false;  // not stale: another viewer serves it
   // evaluate both removals: one queue may exist without the other after a crash mid-creation
-  const bool removedToOwner = boost::interprocess::message_queue::remove(names.toOwner.c_str());
-  const bool removedToClient = boost::interprocess::message_queue::remove(names.toClient.c_str());
+  const bool removedToOwner = detail::removeQueue(names.toOwner);
+  const bool removedToClient = detail::removeQueue(names.toClient);
   return removedToOwner || removedToClient;
 }
 

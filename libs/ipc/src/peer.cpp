@@ -1,6 +1,8 @@
 #include "bondsim/ipc/peer.h"
 
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -32,6 +34,20 @@ bool processAlive(int pid) {
   if (pid <= 0) return false;
   if (::kill(pid, 0) != 0 && errno != EPERM) return false;
   return !isZombie(pid);
+}
+
+std::optional<std::string> peerPidProblem(int pid) {
+  const std::string which = "the hello's pid " + std::to_string(pid);
+  if (pid == 1) return which + " is init, not a simulator";
+  if (!processAlive(pid)) return which + " is not a running process";
+  struct stat info {};
+  if (::stat(("/proc/" + std::to_string(pid)).c_str(), &info) != 0) {
+    return which + " is not a running process";
+  }
+  if (info.st_uid != ::geteuid()) {
+    return which + " belongs to another user (uid " + std::to_string(info.st_uid) + ")";
+  }
+  return std::nullopt;
 }
 
 WatchedReceive receiveWatchingPeer(Channel& channel, int peerPid, std::chrono::milliseconds timeout,

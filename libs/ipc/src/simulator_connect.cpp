@@ -22,8 +22,8 @@ namespace {
 // while waiting for the binding report, how often to look for replaced queues
 constexpr milliseconds kReplacedCheck{20};
 
-// the viewer's answer to one hello: its report, nullopt for a stale reply left in the queue by a
-// previous simulator's session (it is skipped), or an exception
+// the viewer's answer to one hello: its report, nullopt for a stale reply or bye left in the
+// queue by another simulator's session (it is skipped), or an exception
 std::optional<BindingReport> reportFrom(const std::vector<std::byte>& bytes,
                                         const std::string& name) {
   const std::string viewer = "the viewer on channel '" + name + "'";
@@ -33,9 +33,10 @@ std::optional<BindingReport> reportFrom(const std::vector<std::byte>& bytes,
   }
   const Message& message = std::get<Message>(decoded);
   if (const auto* report = std::get_if<BindingReport>(&message)) return *report;
-  if (std::holds_alternative<Reply>(message)) return std::nullopt;
-  if (std::holds_alternative<Bye>(message)) {
-    throw LinkError(viewer + " ended the session before binding");
+  // a reply or a bye meant for the simulator of the session the viewer is ending (it shares the
+  // queue): skipped; the viewer then replaces its queues and we say hello again
+  if (std::holds_alternative<Reply>(message) || std::holds_alternative<Bye>(message)) {
+    return std::nullopt;
   }
   throw LinkError(viewer + " answered the hello with a " + std::string(typeName(typeOf(message))) +
                   " message");

@@ -72,9 +72,7 @@ void ViewerLink::Impl::simulatorGone() {
 }
 
 BindingReport ViewerLink::Impl::check(const Hello& h) {
-  if (!processAlive(h.pid)) {
-    return {false, {"the hello's pid " + std::to_string(h.pid) + " is not a running process"}, {}};
-  }
+  if (auto problem = peerPidProblem(h.pid)) return {false, {*problem}, {}};
   BindingReport r;
   try {
     r = handlers.bind(h);

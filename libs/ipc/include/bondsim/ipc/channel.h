@@ -25,13 +25,15 @@ struct ChannelOptions {
   std::size_t capacity = 64;            ///< messages a queue holds before send() waits
 };
 
-/// A two-way message channel between two processes of the same user: one queue per direction.
-/// Every call is bounded in time; a queue whose lock was left held by a dead peer makes the call
-/// throw ChannelError after about 300 ms and marks the channel poisoned. One object is used by
-/// one thread at a time.
+/// A two-way message channel between two processes of the same user: one queue per direction,
+/// each in POSIX shared memory (mode 0600) and free of locks, so a peer that dies or stops at any
+/// point cannot make the other wait. Every call is bounded in time; a message that a peer left
+/// half written makes receive() throw ChannelError after about 500 ms and marks the channel
+/// poisoned. One object is used by one thread at a time.
 class Channel {
  public:
-  /// Viewer side: removes stale queues of `name`, then creates both queues afresh.
+  /// Viewer side: removes stale queues of `name`, then creates both queues afresh. Throws
+  /// ChannelError naming the pid if another live process already serves `name`.
   static Channel createOwner(std::string_view name, const ChannelOptions& options = {});
 
   /// Simulator side: opens the queues of `name`, retrying until they exist or `timeout` passes
@@ -54,10 +56,11 @@ class Channel {
   std::optional<std::vector<std::byte>> receive(std::chrono::milliseconds timeout);
 
   /// Owner only: removes and recreates both queues, dropping queued messages and clearing poison.
-  /// Call it after the client died, before a new client connects.
+  /// Call it after the client died, before a new client connects. Throws ChannelError if another
+  /// live process has taken the name over meanwhile.
   void reset();
 
-  /// True once a queue operation failed on a lock left held by a dead peer.
+  /// True once a receive found a message left half written by a dead or stopped peer.
   bool poisoned() const;
   /// Owner (viewer) or client (simulator).
   ChannelRole role() const;

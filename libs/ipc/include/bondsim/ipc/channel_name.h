@@ -26,7 +26,8 @@ std::string channelBaseName(std::string_view name);
 /// Both queue names of channel `name` for the current user (validates `name`).
 QueueNames queueNames(std::string_view name);
 
-/// Removes both queues of channel `name` left by a crashed owner; true if any existed.
+/// Removes both queues of channel `name` left by a crashed owner; true if any existed. Queues
+/// that another live process serves are left alone (false).
 bool removeStaleChannel(std::string_view name);
 
 }  // namespace bondsim::ipc

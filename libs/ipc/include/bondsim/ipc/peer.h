@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "bondsim/ipc/channel.h"
@@ -11,6 +13,10 @@ namespace bondsim::ipc {
 /// True if process `pid` exists and is not a zombie (kill(pid, 0) plus /proc state).
 /// Non-positive pids are never alive.
 bool processAlive(int pid);
+
+/// Why `pid` (from a hello) cannot be a peer of this process, or nullopt if it can: it must be
+/// above 1 (init is never a simulator), alive (processAlive) and run by this process's user.
+std::optional<std::string> peerPidProblem(int pid);
 
 /// How a watched receive ended.
 enum class ReceiveStatus {
