@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   int status = 0;
   ::waitpid(child, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) rc = 1;
-  std::printf("\nframe -> reply between two processes (Boost.Interprocess queues), µs:\n");
+  std::printf("\nframe -> reply between two processes (lock-free shared-memory queues), µs:\n");
   for (const auto& [joints, p] : gRoundTrip) {
     const Percentiles codec = gCodecOnly[joints];
     std::printf(
