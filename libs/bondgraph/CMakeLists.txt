@@ -7,7 +7,6 @@ bondsim_add_library(bondgraph
     src/model.cpp
     src/end_point_text.cpp
     src/number_text.cpp
-    src/atomic_file.cpp
     src/xml_source.cpp
     src/xml_writer.cpp
     src/port_reader.cpp
@@ -19,4 +18,4 @@ bondsim_add_library(bondgraph
     src/model_compare.cpp
     src/library.cpp
     src/reference_check.cpp
-  PRIVATE_DEPS bondsim::expr pugixml::pugixml)
+  PRIVATE_DEPS bondsim::expr bondsim::files pugixml::pugixml)

@@ -5,7 +5,6 @@ bondsim_add_library(scene
     src/scene_error.cpp
     src/xml_reader.cpp
     src/xml_writer.cpp
-    src/atomic_file.cpp
     src/geometry_types.cpp
     src/values.cpp
     src/colour_names.cpp
@@ -24,4 +23,4 @@ bondsim_add_library(scene
     src/kinematics.cpp
     src/model_ids.cpp
     src/body_mesh.cpp
-  PRIVATE_DEPS pugixml::pugixml Eigen3::Eigen)
+  PRIVATE_DEPS bondsim::files pugixml::pugixml Eigen3::Eigen)

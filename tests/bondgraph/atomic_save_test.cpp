@@ -1,5 +1,6 @@
 // saves replace the file atomically and leave the old one alone when they fail
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -83,6 +84,27 @@ TEST(AtomicSave, AFailedRenameKeepsTheOldTarget) {
   EXPECT_THROW(writeModelFile(testing::sampleModel(), dir / "m.bgm"), ModelError);
   EXPECT_EQ(slurp(dir / "m.bgm" / "inside"), "old");
   EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(AtomicSave, ALinkIsFollowedAndAFifoIsRefused) {
+  const fs::path dir = freshFolder("link_fifo");
+  fs::create_directories(dir / "real");
+  put(dir / "real" / "m.bgm", "old");
+  fs::create_symlink("real/m.bgm", dir / "m.bgm");
+  writeModelFile(testing::sampleModel(), dir / "m.bgm");
+  EXPECT_TRUE(fs::is_symlink(dir / "m.bgm"));
+  EXPECT_EQ(slurp(dir / "real" / "m.bgm"), writeModelString(testing::sampleModel()));
+  ASSERT_EQ(::mkfifo((dir / "pipe.bgm").c_str(), 0600), 0);
+  try {
+    writeModelFile(testing::sampleModel(), dir / "pipe.bgm");
+    FAIL() << "the save succeeded";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.file(), (dir / "pipe.bgm").string());
+    EXPECT_EQ(e.message(),
+              "cannot save: refusing to write there: it is a FIFO (named pipe); give the path of "
+              "a regular file");
+  }
+  EXPECT_TRUE(fs::is_fifo(dir / "pipe.bgm"));
 }
 
 TEST(AtomicSave, AFailedWriteKeepsTheOldFile) {

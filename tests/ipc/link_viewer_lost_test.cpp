@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/pacing.h"
 #include "bondsim/ipc/simulator_link.h"
 #include "fake_scene.h"
@@ -53,6 +54,7 @@ LossRun runAndKill(PacingMode mode, ViewerLossPolicy policy, int frames, int kil
   run.stats = pacer.finish();
   run.heldReply = link.lastReply();
   EXPECT_EQ(viewer.wait(5000), 128 + 9);
+  EXPECT_TRUE(removeStaleChannel(name));  // a killed viewer cannot remove its queues
   return run;
 }
 

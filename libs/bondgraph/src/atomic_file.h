@@ -1,14 +1,23 @@
-// atomic whole-file saves
+// the model files' use of the one atomic writer (bondsim::files), with its errors as ModelError
 #pragma once
 
 #include <filesystem>
 #include <string_view>
 
+#include "bondsim/bondgraph/model_error.h"
+#include "bondsim/files/atomic_file.h"
+#include "bondsim/files/file_error.h"
+
 namespace bondsim::bondgraph::detail {
 
-/// Replaces `file` with `content`: writes a temporary file in the same folder, fsyncs it,
-/// renames it over `file` and fsyncs the folder. On failure the temporary file is removed,
-/// the old file is untouched, and ModelError(file, 0, "", reason) is thrown.
-void writeFileAtomically(const std::filesystem::path& file, std::string_view content);
+/// replaces `file` with `content` atomically (files::writeFileAtomically); throws ModelError
+/// naming the file on failure
+inline void writeFileAtomically(const std::filesystem::path& file, std::string_view content) {
+  try {
+    files::writeFileAtomically(file, content);
+  } catch (const files::FileError& e) {
+    throw ModelError(e.file(), 0, "", "cannot save: " + e.message());
+  }
+}
 
 }  // namespace bondsim::bondgraph::detail
