@@ -107,23 +107,6 @@ TEST(LinkViewerErrors, FailingFrameHandlerEndsTheSessionWithItsText) {
   EXPECT_EQ(next(f.client), Message(Bye{}));
 }
 
-TEST(LinkViewerErrors, HelloFromADeadPidIsRefused) {
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) ::_exit(0);
-  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
-  Fixture f(fakeHandlers(ownHello()));
-  Hello hello = ownHello();
-  hello.pid = child;
-  post(f.client, hello);
-  EXPECT_TRUE(f.viewer.poll(kWait));
-  const auto report = std::get<BindingReport>(next(f.client));
-  EXPECT_FALSE(report.ok);
-  EXPECT_EQ(report.errors, std::vector<std::string>{"the hello's pid " + std::to_string(child) +
-                                                    " is not a running process"});
-  EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
-}
-
 // the refusal of a hello that names `pid`: the report's only error, and the viewer's state
 std::vector<std::string> refusalOf(int pid) {
   Fixture f(fakeHandlers(ownHello()));
@@ -135,6 +118,15 @@ std::vector<std::string> refusalOf(int pid) {
   EXPECT_FALSE(report.ok);
   EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
   return report.errors;
+}
+
+TEST(LinkViewerErrors, HelloFromADeadPidIsRefused) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  EXPECT_EQ(refusalOf(child), std::vector<std::string>{"the hello's pid " + std::to_string(child) +
+                                                       " is not a running process"});
 }
 
 TEST(LinkViewerErrors, HelloFromPidOneIsRefused) {

@@ -50,6 +50,28 @@ struct Sleeper {
   std::atomic<std::uint32_t>& count_;
 };
 
+// moves `counter` (tail for writers, head for readers) one past the slot at its position, if
+// that slot's seq is position + `ready` (0: free for a writer, 1: filled for a reader), and
+// returns the slot; nullptr (with `position` where it stopped) if the slot is not ready
+SlotHeader* claim(RingHeader* header, std::atomic<std::uint64_t>& counter, std::uint64_t ready,
+                  std::uint64_t& position) {
+  position = counter.load(std::memory_order_relaxed);
+  while (true) {
+    SlotHeader* slot = slotAt(header, position);
+    const std::uint64_t seq = slot->seq.load(std::memory_order_acquire);
+    const auto lag = static_cast<std::int64_t>(seq - (position + ready));
+    if (lag == 0) {
+      if (counter.compare_exchange_weak(position, position + 1, std::memory_order_relaxed)) {
+        return slot;
+      }
+    } else if (lag < 0) {
+      return nullptr;
+    } else {
+      position = counter.load(std::memory_order_relaxed);  // another process got it first
+    }
+  }
+}
+
 void bumpAndWake(std::atomic<std::uint32_t>& word, const std::atomic<std::uint32_t>& waiters) {
   word.fetch_add(1);
   if (waiters.load() != 0) futexWakeAll(word);
@@ -119,20 +141,9 @@ std::unique_ptr<RingQueue> RingQueue::tryOpen(const std::string& name) {
 
 bool RingQueue::tryPut(std::span<const std::byte> message) {
   RingHeader& h = *header_;
-  std::uint64_t position = h.tail.load(std::memory_order_relaxed);
-  SlotHeader* slot = nullptr;
-  while (true) {
-    slot = slotAt(header_, position);
-    const std::uint64_t seq = slot->seq.load(std::memory_order_acquire);
-    const auto lag = static_cast<std::int64_t>(seq - position);
-    if (lag == 0) {
-      if (h.tail.compare_exchange_weak(position, position + 1, std::memory_order_relaxed)) break;
-    } else if (lag < 0) {
-      return false;  // the slot of the previous lap is not freed yet: full
-    } else {
-      position = h.tail.load(std::memory_order_relaxed);
-    }
-  }
+  std::uint64_t position = 0;
+  SlotHeader* slot = claim(header_, h.tail, 0, position);
+  if (slot == nullptr) return false;  // the slot of the previous lap is not freed yet: full
   testHook(HookPoint::Send);
   slot->size = message.size();
   if (!message.empty()) std::memcpy(bytesOf(slot), message.data(), message.size());
@@ -143,23 +154,13 @@ bool RingQueue::tryPut(std::span<const std::byte> message) {
 
 Take RingQueue::tryTake(std::vector<std::byte>& out, std::uint64_t& unfilledAt) {
   RingHeader& h = *header_;
-  std::uint64_t position = h.head.load(std::memory_order_relaxed);
-  SlotHeader* slot = nullptr;
-  while (true) {
-    slot = slotAt(header_, position);
-    const std::uint64_t seq = slot->seq.load(std::memory_order_acquire);
-    const auto lag = static_cast<std::int64_t>(seq - (position + 1));
-    if (lag == 0) {
-      if (h.head.compare_exchange_weak(position, position + 1, std::memory_order_relaxed)) break;
-    } else if (lag < 0) {
-      // empty, unless a writer has claimed this slot and not filled it yet
-      const auto claimed = static_cast<std::int64_t>(h.tail.load() - position);
-      if (claimed <= 0) return Take::TimedOut;
-      unfilledAt = position;
-      return Take::Stalled;
-    } else {
-      position = h.head.load(std::memory_order_relaxed);
-    }
+  std::uint64_t position = 0;
+  SlotHeader* slot = claim(header_, h.head, 1, position);
+  if (slot == nullptr) {
+    // empty, unless a writer has claimed this slot and not filled it yet
+    if (static_cast<std::int64_t>(h.tail.load() - position) <= 0) return Take::TimedOut;
+    unfilledAt = position;
+    return Take::Stalled;
   }
   testHook(HookPoint::Receive);
   const std::uint64_t size = slot->size;
