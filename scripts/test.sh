@@ -18,10 +18,21 @@ cmake --build --preset ci
 built=$(date +%s)
 echo "test.sh: build took $((built - start)) s"
 
+# every test that opens a channel must remove it: compare the user's channels in /dev/shm
+channels() { find /dev/shm -maxdepth 1 -name "bondsim.$(id -u).*" -printf '%f\n' 2>/dev/null | sort; }
+channels_before=$(channels)
+
 status=0
 xvfb-run -a -s "-screen 0 1920x1080x24" \
   env QT_XCB_GL_INTEGRATION=xcb_glx QT_QPA_PLATFORM=xcb \
   ctest --preset ci || status=$?
+
+left=$(comm -13 <(echo "$channels_before") <(channels) | sed '/^$/d')
+if [ -n "$left" ]; then
+  echo "test.sh: the suite left these channels in /dev/shm (a test did not remove them):"
+  echo "$left" | sed 's/^/  /'
+  status=1
+fi
 
 end=$(date +%s)
 echo "test.sh: total time $((end - start)) s (build $((built - start)) s, tests $((end - built)) s)"

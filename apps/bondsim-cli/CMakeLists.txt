@@ -8,7 +8,7 @@ add_library(bondsim_cli_app STATIC
   src/run_command.cpp
   src/plot_output.cpp)
 target_include_directories(bondsim_cli_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::ipc bondsim::coupling bondsim::ui Qt6::Gui)
+target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::ipc bondsim::coupling bondsim::ui bondsim::files Qt6::Gui)
 target_compile_definitions(bondsim_cli_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}")
 bondsim_target_defaults(bondsim_cli_app)
 

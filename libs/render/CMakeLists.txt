@@ -17,5 +17,5 @@ bondsim_add_library(render
     src/probe_trace.cpp
     src/scene_recorder.cpp
   PUBLIC_DEPS ${VTK_LIBRARIES}
-  PRIVATE_DEPS bondsim::scene PkgConfig::FFMPEG Threads::Threads)
+  PRIVATE_DEPS bondsim::scene bondsim::files PkgConfig::FFMPEG Threads::Threads)
 vtk_module_autoinit(TARGETS bondsim_render MODULES ${VTK_LIBRARIES})

@@ -9,7 +9,7 @@ bondsim_add_library(ui
     include/bondsim/ui/plot_widget.h
     include/bondsim/ui/vtk_widget.h
   PUBLIC_DEPS Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL ${VTK_LIBRARIES}
-  PRIVATE_DEPS bondsim::render)
+  PRIVATE_DEPS bondsim::render bondsim::files)
 vtk_module_autoinit(TARGETS bondsim_ui MODULES ${VTK_LIBRARIES})
 # qt's "#warning ... not compatible with GLEW" cannot be silenced by a pragma in gcc 12
 set_source_files_properties(src/vtk_widget.cpp PROPERTIES COMPILE_OPTIONS -Wno-cpp)

@@ -35,7 +35,7 @@ add_dependencies(cli_examples_test bondsim-cli)
 
 bondsim_add_gtest(cli_connect_test
   SOURCES cli_connect_test.cpp
-  LIBS bondsim_test_support
+  LIBS bondsim_test_support bondsim::ipc
   LABELS ipc e2e)
 target_compile_definitions(cli_connect_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"

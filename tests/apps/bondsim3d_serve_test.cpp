@@ -124,6 +124,27 @@ TEST(Bondsim3dServe, AKilledSimulatorLeavesTheViewerReadyForTheNext) {
       << readText(log);
 }
 
+TEST(Bondsim3dServe, ASecondServerOnTheSameChannelIsRefusedNamingTheFirst) {
+  const std::string name = channel("twice");
+  const std::string log = kOut + "/" + name + ".log";
+  const int first = startProcess(BONDSIM3D, {"--serve", name, "--sessions", "1", kScene}, log);
+  for (int i = 0; i < 1500 && readText(log).find("serving") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_NE(readText(log).find("serving"), std::string::npos) << readText(log);
+  const auto second = runProcess(BONDSIM3D, {"--serve", name, "--sessions", "1", kScene});
+  EXPECT_EQ(second.exitCode, 1) << second.output;
+  EXPECT_NE(second.output.find("bondsim3d: channel '" + name + "' is already served by pid " +
+                               std::to_string(first) + " (bondsim3d)"),
+            std::string::npos)
+      << second.output;
+  // the first still serves: a simulator completes its session with it
+  const auto r = runProcess(BONDSIM_CLI, {"run", model(name, "base/x base/y base/theta"),
+                                          "--connect", name, "--pace", "fast", "--quiet"});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(waitProcessFor(first, 30), 0) << readText(log);
+}
+
 // the flagship: the Robotino model drives the Robotino project for 10 s at 20 FPS, and the viewer's
 // centre probe comes back as the model's ipc outputs
 TEST(Bondsim3dServe, RobotinoCentreProbeFollowsTheModel) {

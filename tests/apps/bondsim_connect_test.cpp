@@ -19,6 +19,7 @@
 #include <QTimer>
 #include <cmath>
 
+#include "bondsim/ipc/channel_name.h"
 #include "bondsim/ui/plot_widget.h"
 #include "document_tab.h"
 #include "model_document.h"
@@ -216,6 +217,9 @@ class ModellerConnectTest : public QObject {
       QTest::qWait(500);
       viewer.kill();
       QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 30000);
+      viewer.waitForFinished();
+      QVERIFY(bondsim::ipc::removeStaleChannel(
+          pipe.toStdString()));  // the killed viewer left its queues
       const QString summary = window.runPanel()->summary();
       QVERIFY2(window.runPanel()->linkState().startsWith("Viewer lost: "),
                qPrintable(window.runPanel()->linkState()));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bondsim/ipc/channel_name.h"
 #include "run_process.h"
 #include "test_files.h"
 
@@ -99,6 +100,7 @@ void killViewerMidRun(const std::string& policy, int expectedExit) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   killer.join();
   waitProcessFor(viewer.pid, 30);
+  EXPECT_TRUE(bondsim::ipc::removeStaleChannel(channel));  // the killed viewer left its queues
   EXPECT_EQ(r.exitCode, expectedExit) << r.output;
   EXPECT_NE(r.output.find("viewer lost"), std::string::npos) << r.output;
   // the CSV is written either way

@@ -1,6 +1,7 @@
 #include "csv_writer.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <clocale>
 #include <cmath>
@@ -63,8 +64,51 @@ TEST(CsvWriter, UnwritablePlaceIsNamed) {
     CsvWriter csv("/proc/version/out.csv", {"time"});
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "/proc/version/out.csv.partial: cannot open for writing");
+    EXPECT_STREQ(e.what(),
+                 "/proc/version/out.csv: cannot open '/proc/version/out.csv.partial' for writing");
   }
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-scratch" / "csv" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(CsvWriter, ALinkIsFollowedAndStaysALink) {
+  const auto dir = scratch("link");
+  std::filesystem::create_directories(dir / "real");
+  std::ofstream(dir / "real" / "r.csv") << "old";
+  std::filesystem::create_symlink("real/r.csv", dir / "r.csv");
+  CsvWriter csv(dir / "r.csv", {"time"});
+  EXPECT_EQ(csv.partialPath(), dir / "real" / "r.csv.partial");
+  csv.addRow({0.5});
+  csv.finish();
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "r.csv"));
+  EXPECT_EQ(slurp(dir / "real" / "r.csv"), "time\n0.5\n");
+}
+
+TEST(CsvWriter, FifoDirectoryAndDeviceAreRefusedNamingTheUsersPath) {
+  const auto dir = scratch("refused");
+  ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
+  std::filesystem::create_directories(dir / "folder.csv");
+  const std::vector<std::pair<std::filesystem::path, std::string>> cases = {
+      {dir / "pipe.csv", "a FIFO (named pipe)"},
+      {dir / "folder.csv", "a directory"},
+      {"/dev/null", "a device"}};
+  for (const auto& [path, kind] : cases) {
+    try {
+      CsvWriter csv(path, {"time"});
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path.string() + ": refusing to write there: it is " + kind +
+                                           "; give the path of a regular file");
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(dir / "pipe.csv"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "folder.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "pipe.csv.partial"));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bondsim/files/output_path.h"
+
 namespace bondsim::cli {
 
 std::string formatCsvNumber(double value) {
@@ -26,11 +28,16 @@ std::string csvCell(const std::string& text) {
 }
 
 CsvWriter::CsvWriter(std::filesystem::path file, const std::vector<std::string>& header)
-    : file_(std::move(file)), columns_(header.size()) {
-  partial_ = file_;
+    : file_(std::move(file)), target_(files::resolveOutputPath(file_)), columns_(header.size()) {
+  partial_ = target_;
   partial_ += ".partial";
+  std::error_code ignored;
+  std::filesystem::remove(partial_, ignored);  // a link left there must not be written through
   out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error(partial_.string() + ": cannot open for writing");
+  if (!out_) {
+    throw std::runtime_error(file_.string() + ": cannot open '" + partial_.string() +
+                             "' for writing");
+  }
   for (size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << csvCell(header[i]);
   out_ << '\n';
 }
@@ -53,9 +60,10 @@ void CsvWriter::addRow(const std::vector<double>& values) {
 void CsvWriter::finish() {
   out_.flush();
   out_.close();
-  if (!out_) throw std::runtime_error(partial_.string() + ": write failed");
+  if (!out_)
+    throw std::runtime_error(file_.string() + ": writing '" + partial_.string() + "' failed");
   std::error_code ec;
-  std::filesystem::rename(partial_, file_, ec);
+  std::filesystem::rename(partial_, target_, ec);
   if (ec)
     throw std::runtime_error(file_.string() + ": cannot move results into place: " + ec.message());
 }

@@ -7,6 +7,7 @@
 #include "bondsim/coupling/viewer_coupling.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/dae/solver_error.h"
+#include "bondsim/files/output_path.h"
 #include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/link_error.h"
 #include "csv_writer.h"
@@ -58,6 +59,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
       link.pacing.onViewerLost = ipc::parseViewerLossPolicy(options.onViewerLost);
       link.connectTimeout =
           std::chrono::milliseconds(static_cast<long>(options.connectTimeout * 1000));
+      link.viewerTimeout =
+          std::chrono::milliseconds(static_cast<long>(options.viewerTimeout * 1000));
       link.onLost = [&err](const std::string& why) {
         err << "bondsim-cli: viewer lost: " << why << "\n";
       };
@@ -76,6 +79,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     std::vector<std::string> header{"time"};
     for (const auto& c : compiled.channelNames()) header.push_back(c);
     for (const auto& o : compiled.outputNames()) header.push_back(o);
+    // refuse an output path that cannot be replaced before the run, not after it
+    if (!options.plot.empty()) (void)files::resolveOutputPath(options.plot);
     if (!options.csv.empty()) csv = std::make_unique<CsvWriter>(options.csv, header);
     PlotCollector plot(compiled.channelNames(), compiled.outputNames());
 
@@ -126,8 +131,7 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           << (st.quadratureEvaluations > 0
                   ? std::to_string(st.quadratureEvaluations) + " quadrature evaluations, "
                   : std::string())
-          << "wall time "
-          << formatCsvNumber(st.wallTimeSeconds) << " s\n";
+          << "wall time " << formatCsvNumber(st.wallTimeSeconds) << " s\n";
     }
     (void)out;
     if (lostViewer && options.onViewerLost == "stop") {
@@ -144,7 +148,9 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     err << "bondsim-cli: " << e.what() << "\n";
   }
   // keep what was computed before the failure under <out>.partial
-  if (csv) err << "bondsim-cli: the rows computed so far are in " << options.csv << ".partial\n";
+  if (csv) {
+    err << "bondsim-cli: the rows computed so far are in " << csv->partialPath().string() << "\n";
+  }
   return 1;
 }
 

@@ -4,10 +4,14 @@
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <string_view>
+
+#include "bondsim/files/atomic_file.h"
 
 namespace bondsim::render {
 
@@ -50,12 +54,17 @@ void writePng(const RgbImage& image, const std::filesystem::path& file) {
     std::copy_n(image.bytes().data() + y * row, row, dst + (image.height() - 1 - y) * row);
   }
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.string().c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(data);
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(file)) {
-    throw std::runtime_error(file.string() + ": could not write PNG");
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || png == nullptr) {
+    throw std::runtime_error(file.string() + ": could not encode the PNG");
   }
+  // never half a file, and never over a directory, FIFO or device
+  files::writeFileAtomically(file,
+                             std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)),
+                                              static_cast<std::size_t>(png->GetNumberOfValues())));
 }
 
 RgbImage readPng(const std::filesystem::path& file) {

@@ -5,6 +5,7 @@
 #include <system_error>
 #include <utility>
 
+#include "bondsim/files/output_path.h"
 #include "video_encode_worker.h"
 #include "video_encoder.h"
 #include "video_file_sync.h"
@@ -100,7 +101,11 @@ void VideoWriter::open(const fs::path& file, int width, int height, int fps,
   }
   const std::string name = file.string();
   checkVideoSettings(name, width, height, fps, settings);
-  const fs::path writing = settings.fragmented ? file : fs::path(name + ".part");
+  // a link is followed; a directory, FIFO or device is refused (naming the user's path)
+  const fs::path target = files::resolveOutputPath(file);
+  const fs::path writing = settings.fragmented ? target : fs::path(target.string() + ".part");
+  std::error_code stale;
+  if (writing != target) fs::remove(writing, stale);  // a link left there is not written through
   VideoEncoderConfig config;
   config.outputFile = "file:" + writing.string();  // no protocol guessing from a ':' in the name
   config.displayName = name;
@@ -119,7 +124,7 @@ void VideoWriter::open(const fs::path& file, int width, int height, int fps,
     if (!settings.fragmented) fs::remove(writing, ignored);
     throw;
   }
-  impl_->file = file;
+  impl_->file = target;
   impl_->writingFile = writing;
   impl_->width = width;
   impl_->height = height;

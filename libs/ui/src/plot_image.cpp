@@ -1,5 +1,7 @@
 #include "bondsim/ui/plot_image.h"
 
+#include <QBuffer>
+#include <QByteArray>
 #include <QFontMetrics>
 #include <QPainter>
 #include <QPainterPath>
@@ -7,6 +9,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
+
+#include "bondsim/files/atomic_file.h"
 
 namespace bondsim::ui {
 
@@ -167,9 +172,14 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
 
 void savePlotPng(const PlotData& plot, int width, int height, const QString& file) {
   if (width < 64 || height < 64) throw std::runtime_error("plot size must be at least 64x64");
-  if (!drawPlot(plot, width, height).save(file, "PNG")) {
-    throw std::runtime_error(file.toStdString() + ": could not write PNG");
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!drawPlot(plot, width, height).save(&buffer, "PNG")) {
+    throw std::runtime_error(file.toStdString() + ": could not encode the PNG");
   }
+  // never half a file, and never over a directory, FIFO or device
+  files::writeFileAtomically(file.toStdString(), std::string_view(png.constData(), png.size()));
 }
 
 }  // namespace bondsim::ui
