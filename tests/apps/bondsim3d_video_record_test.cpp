@@ -41,6 +41,8 @@ namespace {
 
 const QString kScene = BONDSIM_SOURCE_DIR "/tests/render/data/Robots/TraceCart.xml";
 const QString kOut = BONDSIM_BINARY_DIR "/test-output/video-gui";
+// how long any wait for an event may take: generous, so that only a hang reaches it, ms
+constexpr int kPatience = 300000;
 
 QString writeModel(const QString& name) {
   return bondsim::viewer::testing::writeCartModel(kOut, name);
@@ -85,7 +87,7 @@ RgbImage headlessScreenshot(double t, int width, int height, const QString& png)
   p.start(BONDSIM3D, {"--screenshot", png, "--size", QString("%1x%2").arg(width).arg(height),
                       "--set", set("TraceCart/x", std::cos(t)), "--set",
                       set("TraceCart/y", std::sin(t)), "--set", set("TraceCart/theta", t), kScene});
-  if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+  if (!p.waitForFinished(kPatience) || p.exitCode() != 0) {
     qWarning("bondsim3d --screenshot failed: %s", p.readAll().constData());
     return {};
   }
@@ -117,13 +119,20 @@ class VideoRecordTest : public QObject {
         });
   }
 
-  // starts a fast run of the circle model (41 frames, t = 0 ... 2 s) and waits for its end
+  // starts a fast run of the circle model (41 frames, t = 0 ... 2 s) and waits for its end; the
+  // deadline is generous, as a loaded machine renders slowly, so that only a hang reaches it
   static bool runFast(QProcess& sim, const QString& model, const QString& channel) {
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI, {"run", model, "--connect", channel, "--pace", "fast"});
-    if (!sim.waitForStarted()) return false;
-    return waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 60000) &&
-           sim.exitCode() == 0;
+    // a loaded machine may take more than the default 0.75 s to render and answer a frame
+    sim.start(BONDSIM_CLI,
+              {"run", model, "--connect", channel, "--pace", "fast", "--viewer-timeout", "60"});
+    if (!sim.waitForStarted(kPatience)) return false;
+    if (!waitUntil([&] { return sim.state() == QProcess::NotRunning; }, kPatience)) {
+      qWarning("the fast run did not end within %d ms", kPatience);
+      return false;
+    }
+    if (sim.exitCode() != 0) qWarning("the fast run failed: %s", sim.readAll().constData());
+    return sim.exitCode() == 0;
   }
 
  private slots:
@@ -172,7 +181,7 @@ class VideoRecordTest : public QObject {
     QVERIFY(sim.readAll().contains("41 frames sent, 41 replies"));
     QCOMPARE(window.videoRecording()->frames(), 41L);
     // the simulator left: paused, and the open file already plays every frame
-    QVERIFY(waitUntil([&] { return window.videoRecording()->isPaused(); }, 5000));
+    QVERIFY(waitUntil([&] { return window.videoRecording()->isPaused(); }, kPatience));
     QVERIFY2(window.recordingLabel()->text().contains("(paused) 41 frames"),
              qPrintable(window.recordingLabel()->text()));
     QCOMPARE(vt::probeVideo(wanted.file.toStdString()).frames, 41L);
@@ -218,10 +227,11 @@ class VideoRecordTest : public QObject {
     QVERIFY(setUp(window, channel));
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
+    // a realtime run far longer than the test (killed at its end): it is surely still running
     sim.start(BONDSIM_CLI, {"run", writeModel("midrun"), "--connect", channel, "--pace", "realtime",
-                            "--fps", "25", "--t-end", "8"});
-    QVERIFY(sim.waitForStarted());
-    QVERIFY(waitUntil([&] { return window.pipe()->frameRate() == 25; }, 20000));
+                            "--fps", "25", "--t-end", "3600", "--viewer-timeout", "60"});
+    QVERIFY(sim.waitForStarted(kPatience));
+    QVERIFY(waitUntil([&] { return window.pipe()->frameRate() == 25; }, kPatience));
     QCOMPARE(window.defaultVideoRequest().fps, 25);
 
     RecordingRequest wanted = window.defaultVideoRequest();
@@ -232,7 +242,7 @@ class VideoRecordTest : public QObject {
     window.startVideoAction()->trigger();
     QVERIFY(window.videoRecording()->isRecording());
     QVERIFY(!window.videoRecording()->isPaused());
-    QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 12; }, 20000));
+    QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 12; }, kPatience));
     QVERIFY2(window.recordingLabel()->text().contains(
                  QString("REC</span> %1 frames").arg(window.videoRecording()->frames())),
              qPrintable(window.recordingLabel()->text()));
@@ -252,7 +262,7 @@ class VideoRecordTest : public QObject {
     QCOMPARE(probe.height, 192);
     // later frames are not recorded
     const long servedThen = window.pipe()->framesServed();
-    QVERIFY(waitUntil([&] { return window.pipe()->framesServed() > servedThen + 5; }, 10000));
+    QVERIFY(waitUntil([&] { return window.pipe()->framesServed() > servedThen + 5; }, kPatience));
     QCOMPARE(window.videoRecording()->frames(), recorded);
     sim.kill();
     sim.waitForFinished();
@@ -272,13 +282,13 @@ class VideoRecordTest : public QObject {
     window.startVideoAction()->trigger();
     QProcess sim;
     sim.start(BONDSIM_CLI, {"run", writeModel("killed"), "--connect", channel, "--pace", "realtime",
-                            "--t-end", "8"});
-    QVERIFY(sim.waitForStarted());
-    QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 15; }, 20000));
+                            "--t-end", "3600", "--viewer-timeout", "60"});
+    QVERIFY(sim.waitForStarted(kPatience));
+    QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 15; }, kPatience));
     QVERIFY(!window.videoRecording()->isPaused());
     sim.kill();  // SIGKILL: no bye
     sim.waitForFinished();
-    QVERIFY(waitUntil([&] { return window.videoRecording()->isPaused(); }, 10000));
+    QVERIFY(waitUntil([&] { return window.videoRecording()->isPaused(); }, kPatience));
     const long recorded = window.videoRecording()->frames();
     QCOMPARE(recorded, window.pipe()->framesServed());
     QVERIFY(window.recordingLabel()->text().contains(QString("(paused) %1 frames").arg(recorded)));
@@ -363,9 +373,9 @@ class VideoRecordTest : public QObject {
     QVERIFY(window.videoRecording()->isRecording());
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI,
-              {"run", BONDSIM_SOURCE_DIR "/models/robotino/robotino.bgm", "--suppress-alg",
-               "--connect", channel, "--pace", "fast", "--fps", "20", "--t-end", "50"});
+    sim.start(BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/robotino/robotino.bgm",
+                            "--suppress-alg", "--connect", channel, "--pace", "fast", "--fps", "20",
+                            "--t-end", "50", "--viewer-timeout", "60"});
     QVERIFY(sim.waitForStarted());
     QVERIFY(waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 900000));
     QCOMPARE(sim.exitCode(), 0);

@@ -221,4 +221,33 @@ TEST(CliErrors, MissingModelFileIsNamed) {
       << r.output;
 }
 
+TEST(CliErrors, ViewerTimeoutMustBePositive) {
+  const auto r = runProcess(BONDSIM_CLI, {"run", kModels + "rlc.bgm", "--viewer-timeout", "-1"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("option --viewer-timeout expects a positive number, got '-1'"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(CliErrors, PlotOrOutThatCannotBeReplacedIsRefusedBeforeTheRun) {
+  const auto dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-scratch" / "cli_outputs";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "folder.png");
+  const std::string csv = (dir / "r.csv").string();
+  auto r = runProcess(BONDSIM_CLI, {"run", kModels + "rlc.bgm", "--out", csv, "--plot",
+                                    (dir / "folder.png").string(), "--quiet"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("bondsim-cli: " + (dir / "folder.png").string() +
+                          ": refusing to write there: it is a directory"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(csv)) << "the run went ahead";
+  r = runProcess(BONDSIM_CLI, {"run", kModels + "rlc.bgm", "--out", "/dev/null", "--quiet"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("bondsim-cli: /dev/null: refusing to write there: it is a device"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
 }  // namespace

@@ -110,6 +110,10 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       std::optional<double> seconds;
       if ((err = number(seconds, true))) return err;
       out.connectTimeout = *seconds;
+    } else if (run && a == "--viewer-timeout") {
+      std::optional<double> seconds;
+      if ((err = number(seconds, true))) return err;
+      out.viewerTimeout = *seconds;
     } else if (run && a == "--pace") {
       if ((err = value(out.pace))) return err;
       if (out.pace != "realtime" && out.pace != "fast") {

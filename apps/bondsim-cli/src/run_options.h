@@ -32,6 +32,7 @@ struct RunOptions {
   std::string pace = "realtime";            ///< --pace realtime|fast
   std::string onViewerLost = "stop";        ///< --on-viewer-lost stop|continue
   double connectTimeout = 10.0;             ///< --connect-timeout: wait for a viewer this long [s]
+  double viewerTimeout = 0.75;  ///< --viewer-timeout: a frame unanswered this long = lost [s]
 };
 
 /// Parses the arguments after the command word; returns an error text or nullopt.

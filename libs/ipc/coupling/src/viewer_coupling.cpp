@@ -51,8 +51,10 @@ ViewerCoupling::ViewerCoupling(const bondgraph::Model& model, const dae::Compile
   ipc::validateFps(pacing_.fps);
   auto timeout = options.connectTimeout;
   if (options.cancelled) timeout = awaitViewer(channel_, timeout, options.cancelled);
+  ipc::SimulatorLinkOptions linkOptions;
+  linkOptions.viewerTimeout = options.viewerTimeout;
   link_ = std::make_unique<ipc::SimulatorLink>(
-      ipc::SimulatorLink::connect(channel_, binding_.hello, timeout));
+      ipc::SimulatorLink::connect(channel_, binding_.hello, timeout, linkOptions));
   if (options.onLost) link_->setLostHandler(options.onLost);
   pacer_ = std::make_unique<ipc::FramePacer>(*link_, pacing_);
 }

@@ -25,7 +25,9 @@ struct CouplingOptions {
   std::string channel;                              ///< pipe name; "" = ipc::defaultChannelName()
   ipc::PacingOptions pacing;                        ///< frame rate, realtime or fast, on loss
   std::chrono::milliseconds connectTimeout{10000};  ///< wait this long for a viewer's answer
-  std::function<void(const std::string&)> onLost;   ///< called once with the reason, or empty
+  /// A frame unanswered this long means the viewer is gone (SimulatorLinkOptions::viewerTimeout).
+  std::chrono::milliseconds viewerTimeout{750};
+  std::function<void(const std::string&)> onLost;  ///< called once with the reason, or empty
   /// Polled (every 0.2 s) while no viewer serves the channel yet; true ends the wait with
   /// ConnectCancelled. Empty: one wait of connectTimeout.
   std::function<bool()> cancelled;
