@@ -24,6 +24,11 @@ const Malformed kCases[] = {
     {"malformed_error_control.bgm", 8, "<property name=\"error-control\">",
      "property 'error-control' is 'maybe': write on or off"},
     {"malformed_bad_kind.bgm", 5, "<component name=\"R1\">", "unknown kind 'Q'"},
+    // the same mistake in a file whose lines end with a lone CR (old Mac style)
+    {"malformed_cr_line_ends.bgm", 5, "<component name=\"R1\">", "unknown kind 'Q'"},
+    {"malformed_duplicate_attribute.bgm", 5, "<component name=\"R1\">",
+     "duplicate attribute 'kind'"},
+    {"malformed_double_bom.bgm", 1, "", "the text starts with two byte order marks"},
     {"malformed_bad_number.bgm", 4, "<component name=\"U\">", "attribute 'x': bad number '1,5'"},
     {"malformed_bond_for_signals.bgm", 6, "<bond from=\"A.y\" to=\"G.u\">",
      "'A.y' and 'G.u' are signal ports: join them with <signal>, not <bond>"},
@@ -138,6 +143,17 @@ std::string caseName(const ::testing::TestParamInfo<Malformed>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, MalformedFile, ::testing::ValuesIn(kCases), caseName);
+
+TEST(MalformedFile, AnEndlessFileIsRefusedAtTheSizeLimit) {
+  // /dev/zero never ends: the read stops at the limit instead of filling the memory
+  try {
+    readModelFile("/dev/zero");
+    FAIL() << "/dev/zero was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero:0: the file is larger than the limit of 67108864 bytes");
+  }
+}
 
 TEST(MalformedFile, EveryFixtureIsInTheTable) {
   int fixtures = 0;

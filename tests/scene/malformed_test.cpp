@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "bondsim/scene/scene_loader.h"
+#include "bondsim/scene/stl_mesh.h"
+#include "bondsim/scene/xml_reader.h"
 #include "test_paths.h"
 
 namespace bondsim::scene {
@@ -20,6 +22,10 @@ struct Case {
 
 const Case kCases[] = {
     {"Robots/malformed_unknown_element.xml", nullptr, 3, "<jiont>", "not allowed inside <robot>"},
+    // the same mistake in a file whose lines end with a lone CR (old Mac style)
+    {"Robots/malformed_cr_line_ends.xml", nullptr, 3, "<jiont>", "not allowed inside <robot>"},
+    {"Robots/malformed_double_bom.xml", nullptr, 1, "",
+     "the text starts with two byte order marks"},
     {"Robots/malformed_unknown_attribute.xml", nullptr, 3, "<cylinder>",
      "unknown attribute 'radus'"},
     {"Robots/malformed_bad_number.xml", nullptr, 4, "<cylinder>",
@@ -40,6 +46,9 @@ const Case kCases[] = {
     {"Robots/malformed_syntax.xml", nullptr, 5, "</joint>", "XML syntax error"},
     {"Robots/malformed_bad_colour.xml", nullptr, 4, "<render>", "got 'blurple'"},
     {"Robots/malformed_zero_axis.xml", nullptr, 5, "<drive>", "the axis must not be zero"},
+    {"Robots/malformed_tiny_axis.xml", nullptr, 5, "<drive>",
+     "the axis is too short to give a direction (its length must be at least 1e-09), got "
+     "'1e-200 0 0'"},
     {"Robots/malformed_bad_drive_type.xml", nullptr, 5, "<drive>",
      "expected one of rotation, translation, got 'screw'"},
     {"Robots/malformed_link_not_first.xml", nullptr, 5, "<link>",
@@ -120,6 +129,24 @@ TEST(MalformedFixtures, EveryFixtureIsListed) {
     EXPECT_TRUE(listed.count(rel) || helpers.count(rel)) << rel << " is not in the table";
   }
   EXPECT_GE(fixtures, 15);
+}
+
+TEST(MalformedFixture, EndlessSceneAndStlFilesAreRefusedAtTheSizeLimit) {
+  // /dev/zero never ends: each read stops at its limit instead of filling the memory
+  try {
+    readFile("/dev/zero");
+    FAIL() << "/dev/zero was read as a scene";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero: the file is larger than the limit of 67108864 bytes");
+  }
+  try {
+    readStl("/dev/zero");
+    FAIL() << "/dev/zero was read as an STL file";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero: the file is larger than the limit of 268435456 bytes");
+  }
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace bondsim::scene {
 namespace {
 
@@ -57,6 +59,24 @@ TEST(Values, Colours) {
 }
 
 // numbers never follow the C locale: a German LC_NUMERIC would use ',' as decimal point
+TEST(Values, UnitAxisNormalisesOrRefuses) {
+  const auto a = unitAxis({3.0, 0.0, -4.0});  // a 3-4-5 triangle
+  ASSERT_TRUE(a.has_value());
+  EXPECT_DOUBLE_EQ(a->x, 0.6);
+  EXPECT_DOUBLE_EQ(a->y, 0.0);
+  EXPECT_DOUBLE_EQ(a->z, -0.8);
+  // huge components: the length is found without overflow
+  const auto big = unitAxis({1e300, 1e300, 0.0});
+  ASSERT_TRUE(big.has_value());
+  EXPECT_DOUBLE_EQ(big->x, 1.0 / std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(big->y, 1.0 / std::sqrt(2.0));
+  // too short to trust, and not finite
+  EXPECT_FALSE(unitAxis({1e-200, 0.0, 0.0}).has_value());
+  EXPECT_FALSE(unitAxis({0.0, 0.0, 0.0}).has_value());
+  EXPECT_FALSE(unitAxis({INFINITY, 0.0, 0.0}).has_value());
+  EXPECT_TRUE(unitAxis({kMinAxisLength, 0.0, 0.0}).has_value());
+}
+
 TEST(Values, IndependentOfGermanLocale) {
   const char* old = std::setlocale(LC_NUMERIC, nullptr);
   const std::string saved = old ? old : "C";

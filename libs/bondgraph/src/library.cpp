@@ -1,10 +1,12 @@
 #include "bondsim/bondgraph/library.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "bondsim/bondgraph/model_io.h"
+#include "bondsim/files/file_error.h"
+#include "bondsim/files/line_index.h"
+#include "bondsim/files/read_limited.h"
 
 namespace bondsim::bondgraph {
 
@@ -12,14 +14,15 @@ namespace {
 
 // the 1-based line of the root element, for a name mismatch message
 int rootLine(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  std::string content;
+  try {
+    content = files::readFileLimited(file, kMaxModelFileBytes).value_or("");
+  } catch (const files::FileError&) {
+    return 1;  // it was read moments ago; the name mismatch is the message that matters
+  }
   const auto at = content.find("<component-definition");
   if (at == std::string::npos) return 1;
-  return 1 + static_cast<int>(
-                 std::count(content.begin(), content.begin() + static_cast<long>(at), '\n'));
+  return files::LineIndex(content).lineOf(static_cast<std::ptrdiff_t>(at));
 }
 
 }  // namespace

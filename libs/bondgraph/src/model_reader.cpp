@@ -1,8 +1,10 @@
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
 #include "bondsim/bondgraph/end_point_text.h"
 #include "bondsim/bondgraph/model_io.h"
+#include "bondsim/files/file_error.h"
+#include "bondsim/files/read_limited.h"
 #include "element_readers.h"
 
 namespace bondsim::bondgraph {
@@ -50,11 +52,14 @@ Output readOutput(const XmlSource& source, pugi::xml_node node) {
 }
 
 std::string readWholeFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ModelError(file.string(), 0, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::optional<std::string> text;
+  try {
+    text = files::readFileLimited(file, kMaxModelFileBytes);
+  } catch (const files::FileError& e) {
+    throw ModelError(file.string(), 0, "", e.message());
+  }
+  if (!text) throw ModelError(file.string(), 0, "", "cannot open the file");
+  return std::move(*text);
 }
 
 }  // namespace

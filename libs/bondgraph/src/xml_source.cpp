@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
 
 #include "bondsim/bondgraph/model_error.h"
+#include "bondsim/files/line_index.h"
 #include "number_text.h"
 
 namespace bondsim::bondgraph::detail {
@@ -21,11 +23,9 @@ bool isBlank(const char* text) {
 
 }  // namespace
 
-XmlSource::XmlSource(std::string_view text, std::string file) : file_(std::move(file)) {
-  lineStarts_.push_back(0);
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') lineStarts_.push_back(i + 1);
-  }
+XmlSource::XmlSource(std::string_view text, std::string file)
+    : file_(std::move(file)), lines_(text) {
+  if (auto problem = files::leadingBomProblem(text)) throw ModelError(file_, 1, "", *problem);
   const pugi::xml_parse_result result =
       document_.load_buffer(text.data(), text.size(), kParseOptions, pugi::encoding_utf8);
   if (!result) {
@@ -36,10 +36,7 @@ XmlSource::XmlSource(std::string_view text, std::string file) : file_(std::move(
 }
 
 int XmlSource::lineAt(std::ptrdiff_t offset) const {
-  if (offset < 0) return 0;
-  const auto it =
-      std::upper_bound(lineStarts_.begin(), lineStarts_.end(), static_cast<std::size_t>(offset));
-  return static_cast<int>(it - lineStarts_.begin());
+  return lines_.lineOf(offset);
 }
 
 int XmlSource::line(pugi::xml_node node) const {
@@ -51,7 +48,10 @@ void XmlSource::fail(pugi::xml_node node, const std::string& message) const {
 }
 
 void XmlSource::allowOnly(pugi::xml_node node, std::initializer_list<const char*> allowed) const {
+  std::set<std::string_view> seen;  // a set: an element may carry very many attributes
   for (pugi::xml_attribute a : node.attributes()) {
+    if (!seen.insert(a.name()).second)
+      fail(node, std::string("duplicate attribute '") + a.name() + "'");
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&](const char* n) { return std::strcmp(n, a.name()) == 0; });
     if (!known) fail(node, std::string("unknown attribute '") + a.name() + "'");

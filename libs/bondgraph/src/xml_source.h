@@ -9,6 +9,8 @@
 
 #include <pugixml.hpp>
 
+#include "bondsim/files/line_index.h"
+
 namespace bondsim::bondgraph::detail {
 
 /// How often a child element may appear.
@@ -23,7 +25,8 @@ struct ChildRule {
 /// A parsed XML text that knows its file name and the line of every element.
 class XmlSource {
  public:
-  /// Parses `text`; throws ModelError at the line of a syntax error.
+  /// Parses `text`; throws ModelError at the line of a syntax error, or at line 1 for a text
+  /// that starts with two byte order marks.
   XmlSource(std::string_view text, std::string file);
   XmlSource(const XmlSource&) = delete;
   XmlSource& operator=(const XmlSource&) = delete;
@@ -37,7 +40,7 @@ class XmlSource {
   /// Throws ModelError at `node` with `message`.
   [[noreturn]] void fail(pugi::xml_node node, const std::string& message) const;
 
-  /// Fails on any attribute of `node` not in `allowed`.
+  /// Fails on any attribute of `node` not in `allowed`, and on an attribute given twice.
   void allowOnly(pugi::xml_node node, std::initializer_list<const char*> allowed) const;
   /// The attribute's text; fails when it is missing.
   std::string required(pugi::xml_node node, const char* name) const;
@@ -62,7 +65,7 @@ class XmlSource {
  private:
   pugi::xml_document document_;
   std::string file_;
-  std::vector<std::size_t> lineStarts_;  // byte offset of the start of each line
+  files::LineIndex lines_;  // CR, LF and CRLF each end a line
   int lineAt(std::ptrdiff_t offset) const;
 };
 

@@ -108,6 +108,10 @@ std::string AttributeSpec::validate(std::string_view value) const {
       const auto v = parseVec3(value);
       if (!v) return "expected three numbers 'x y z', got " + quoted;
       if (v->x == 0.0 && v->y == 0.0 && v->z == 0.0) return "the axis must not be zero";
+      if (!unitAxis(*v)) {
+        return "the axis is too short to give a direction (its length must be at least " +
+               formatNumber(kMinAxisLength) + "), got " + quoted;
+      }
       return {};
     }
     case ValueType::Size3: {

@@ -112,9 +112,9 @@ void InstanceBuilder::addJoint(const Element& joint, const Context& ctx) {
     if (const Element* drive = link->firstChild("drive")) {
       frame.drive = drive->attributeOr("type", "") == "rotation" ? DriveType::Rotation
                                                                  : DriveType::Translation;
+      // the validator refused an axis unitAxis() cannot normalise
       const Vec3 a = parseVec3(drive->attributeOr("axis", "0 0 1")).value_or(Vec3{0, 0, 1});
-      const Eigen::Vector3d u = Eigen::Vector3d(a.x, a.y, a.z).normalized();
-      frame.axis = {u.x(), u.y(), u.z()};
+      frame.axis = unitAxis(a).value_or(Vec3{0, 0, 1});
     }
   }
   frame.file = ctx.file;

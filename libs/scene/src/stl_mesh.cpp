@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
 #include "atomic_file.h"
+#include "bondsim/files/file_error.h"
+#include "bondsim/files/read_limited.h"
 #include "bondsim/scene/scene_error.h"
 #include "stl_ascii.h"
 
@@ -81,11 +83,14 @@ Mesh parseStl(std::string_view bytes, const std::string& sourceName) {
 }
 
 Mesh readStl(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), 0, "cannot open STL file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parseStl(buffer.str(), file.string());
+  std::optional<std::string> bytes;
+  try {
+    bytes = files::readFileLimited(file, kMaxStlFileBytes);
+  } catch (const files::FileError& e) {
+    throw SceneError(file.string(), 0, e.message());
+  }
+  if (!bytes) throw SceneError(file.string(), 0, "cannot open STL file");
+  return parseStl(*bytes, file.string());
 }
 
 std::string binaryStlBytes(const Mesh& mesh, std::string_view header) {

@@ -24,8 +24,8 @@ Transform fromIsometry(const Eigen::Isometry3d& iso) {
 
 Eigen::Isometry3d rotationAbout(const Vec3& axis, double angleRad) {
   Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
-  iso.linear() = Eigen::AngleAxisd(angleRad, Eigen::Vector3d(axis.x, axis.y, axis.z).normalized())
-                     .toRotationMatrix();
+  const Vec3 u = unitAxis(axis).value_or(Vec3{0, 0, 1});  // the validator refused the rest
+  iso.linear() = Eigen::AngleAxisd(angleRad, Eigen::Vector3d(u.x, u.y, u.z)).toRotationMatrix();
   return iso;
 }
 

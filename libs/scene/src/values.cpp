@@ -76,6 +76,12 @@ std::optional<Vec3> parseVec3(std::string_view text) {
   return Vec3{(*list)[0], (*list)[1], (*list)[2]};
 }
 
+std::optional<Vec3> unitAxis(const Vec3& axis) {
+  const double length = std::hypot(axis.x, axis.y, axis.z);
+  if (!std::isfinite(length) || !(length >= kMinAxisLength)) return std::nullopt;
+  return Vec3{axis.x / length, axis.y / length, axis.z / length};
+}
+
 std::optional<Colour> parseColour(std::string_view text) {
   const auto words = splitWords(text);
   if (words.size() == 1) {

@@ -1,33 +1,20 @@
 #include "bondsim/scene/xml_reader.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
 #include <pugixml.hpp>
+
+#include "bondsim/files/file_error.h"
+#include "bondsim/files/line_index.h"
+#include "bondsim/files/read_limited.h"
 
 namespace bondsim::scene {
 
 namespace {
 
-// maps byte offsets of the parsed buffer to 1-based line numbers
-class LineIndex {
- public:
-  explicit LineIndex(std::string_view text) {
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] == '\n') newlines_.push_back(i);
-    }
-  }
-  int lineOf(std::ptrdiff_t offset) const {
-    if (offset < 0) return 0;
-    auto it =
-        std::lower_bound(newlines_.begin(), newlines_.end(), static_cast<std::size_t>(offset));
-    return static_cast<int>(it - newlines_.begin()) + 1;
-  }
-
- private:
-  std::vector<std::size_t> newlines_;
-};
+using files::LineIndex;  // CR, LF and CRLF each end a line
 
 // CRLF becomes LF so that pugixml's offsets match the text we count lines in
 std::string normaliseLineEnds(std::string_view xml) {
@@ -101,6 +88,7 @@ std::unique_ptr<Element> convert(const pugi::xml_node& node, const LineIndex& li
 }  // namespace
 
 Document readString(std::string_view xml, std::string sourceName) {
+  if (auto problem = files::leadingBomProblem(xml)) throw SceneError(sourceName, 1, *problem);
   const std::string text = normaliseLineEnds(xml);
   const LineIndex lines(text);
   pugi::xml_document doc;
@@ -132,12 +120,14 @@ Document readString(std::string_view xml, std::string sourceName) {
 }
 
 Document readFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), 0, "cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string(), 0, "read error");
-  return readString(buffer.str(), file.string());
+  std::optional<std::string> text;
+  try {
+    text = files::readFileLimited(file, kMaxSceneFileBytes);
+  } catch (const files::FileError& e) {
+    throw SceneError(file.string(), 0, e.message());
+  }
+  if (!text) throw SceneError(file.string(), 0, "cannot open file for reading");
+  return readString(*text, file.string());
 }
 
 }  // namespace bondsim::scene

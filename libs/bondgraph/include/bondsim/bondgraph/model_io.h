@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -8,6 +9,10 @@
 #include "bondsim/bondgraph/model_error.h"
 
 namespace bondsim::bondgraph {
+
+/// The largest model (.bgm) or component (.bgc) file read, bytes (64 MiB): a larger file, or an
+/// endless one such as /dev/zero, is refused while reading, before it is all in memory.
+inline constexpr std::size_t kMaxModelFileBytes = 64u * 1024u * 1024u;
 
 /// Reads a model file (`<bondgraph>` root); throws ModelError naming file, line and element.
 /// Library references are not resolved here: see checkReferences() in library.h.

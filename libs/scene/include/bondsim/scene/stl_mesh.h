@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -21,6 +22,10 @@ struct Triangle {
 struct Mesh {
   std::vector<Triangle> triangles;  ///< in file order
 };
+
+/// the largest STL file read, bytes (256 MiB, about 5 million binary triangles): a larger (or
+/// endless) file is refused while reading, before it is all in memory
+inline constexpr std::size_t kMaxStlFileBytes = 256u * 1024u * 1024u;
 
 /// reads an ASCII or binary STL file; throws SceneError naming the file (and line for ASCII)
 Mesh readStl(const std::filesystem::path& file);

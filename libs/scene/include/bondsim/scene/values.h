@@ -23,6 +23,12 @@ std::optional<long long> parseInteger(std::string_view text);
 std::optional<std::vector<double>> parseNumberList(std::string_view text);
 /// parses exactly three numbers "x y z"; nullopt otherwise
 std::optional<Vec3> parseVec3(std::string_view text);
+/// the shortest axis accepted: below this length (e.g. "1e-200 0 0") an axis gives no reliable
+/// direction, so it is refused rather than left unnormalised
+inline constexpr double kMinAxisLength = 1e-9;
+/// `axis` scaled to length 1 (its length computed without overflow or underflow), or nullopt if
+/// that length is below kMinAxisLength or not finite
+std::optional<Vec3> unitAxis(const Vec3& axis);
 /// parses a colour: a CSS/X11 name (case-insensitive, e.g. "steelblue") or "r g b" in 0..1
 std::optional<Colour> parseColour(std::string_view text);
 /// the CSS/X11 colour names known to parseColour, sorted

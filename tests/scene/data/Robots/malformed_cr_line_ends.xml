@@ -1,0 +1,1 @@
+<?xml version="1.0" encoding="UTF-8"?><robot id="1" name="malformed_cr_line_ends">  <jiont id="2" name="A"/></robot>
