@@ -8,10 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "atomic_file.h"
-#include "bondsim/files/file_error.h"
-#include "bondsim/files/read_limited.h"
 #include "bondsim/scene/scene_error.h"
+#include "file_access.h"
 #include "stl_ascii.h"
 
 namespace bondsim::scene {
@@ -83,14 +81,8 @@ Mesh parseStl(std::string_view bytes, const std::string& sourceName) {
 }
 
 Mesh readStl(const std::filesystem::path& file) {
-  std::optional<std::string> bytes;
-  try {
-    bytes = files::readFileLimited(file, kMaxStlFileBytes);
-  } catch (const files::FileError& e) {
-    throw SceneError(file.string(), 0, e.message());
-  }
-  if (!bytes) throw SceneError(file.string(), 0, "cannot open STL file");
-  return parseStl(*bytes, file.string());
+  return parseStl(detail::readFileBounded(file, kMaxStlFileBytes, "cannot open STL file"),
+                  file.string());
 }
 
 std::string binaryStlBytes(const Mesh& mesh, std::string_view header) {

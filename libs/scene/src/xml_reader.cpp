@@ -6,9 +6,8 @@
 
 #include <pugixml.hpp>
 
-#include "bondsim/files/file_error.h"
 #include "bondsim/files/line_index.h"
-#include "bondsim/files/read_limited.h"
+#include "file_access.h"
 
 namespace bondsim::scene {
 
@@ -120,14 +119,9 @@ Document readString(std::string_view xml, std::string sourceName) {
 }
 
 Document readFile(const std::filesystem::path& file) {
-  std::optional<std::string> text;
-  try {
-    text = files::readFileLimited(file, kMaxSceneFileBytes);
-  } catch (const files::FileError& e) {
-    throw SceneError(file.string(), 0, e.message());
-  }
-  if (!text) throw SceneError(file.string(), 0, "cannot open file for reading");
-  return readString(*text, file.string());
+  return readString(
+      detail::readFileBounded(file, kMaxSceneFileBytes, "cannot open file for reading"),
+      file.string());
 }
 
 }  // namespace bondsim::scene

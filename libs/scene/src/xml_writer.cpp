@@ -1,7 +1,7 @@
 #include "bondsim/scene/xml_writer.h"
 
-#include "atomic_file.h"
 #include "bondsim/scene/scene_error.h"
+#include "file_access.h"
 
 namespace bondsim::scene {
 
