@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bondsim/render/video_writer.h"
 #include "video_probe.h"
@@ -38,6 +41,42 @@ TEST(VideoWriterErrors, UnwritablePath) {
   EXPECT_EQ(messageOf<std::runtime_error>([&] { writer.open(file, 160, 120, 25); }),
             file.string() + ": cannot open for writing: Not a directory");
   EXPECT_FALSE(writer.isOpen());
+}
+
+TEST(VideoWriterErrors, FifoDirectoryAndDeviceAreRefusedNamingThePath) {
+  const fs::path folder = testFolder();
+  const fs::path fifo = folder / "pipe.mp4";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(folder / "folder.mp4");
+  const std::vector<std::pair<fs::path, std::string>> cases = {
+      {fifo, "a FIFO (named pipe)"},
+      {folder / "folder.mp4", "a directory"},
+      {"/dev/null", "a device"}};
+  for (const auto& [path, kind] : cases) {
+    VideoWriter writer;
+    EXPECT_EQ(messageOf<std::runtime_error>([&] { writer.open(path, 160, 120, 25); }),
+              path.string() + ": refusing to write there: it is " + kind +
+                  "; give the path of a regular file");
+    EXPECT_FALSE(writer.isOpen());
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_FALSE(fs::exists(folder / "pipe.mp4.part"));
+}
+
+TEST(VideoWriterErrors, ALinkIsFollowedAndStaysALink) {
+  const fs::path folder = testFolder() / "link";
+  fs::remove_all(folder);
+  fs::create_directories(folder / "real");
+  std::ofstream(folder / "real" / "clip.mp4") << "old";
+  fs::create_symlink("real/clip.mp4", folder / "clip.mp4");
+  VideoWriter writer;
+  writer.open(folder / "clip.mp4", 160, 120, 25);
+  writer.addFrame(syntheticFrame(160, 120, 0));
+  writer.close();
+  EXPECT_TRUE(fs::is_symlink(folder / "clip.mp4"));
+  EXPECT_EQ(probeVideo(folder / "real" / "clip.mp4").frames, 1);
+  EXPECT_FALSE(fs::exists(folder / "real" / "clip.mp4.part"));
 }
 
 TEST(VideoWriterErrors, FrameSizeMismatch) {
@@ -80,35 +119,6 @@ TEST(VideoWriterErrors, BadSizeAndSettings) {
   EXPECT_EQ(messageOf<std::invalid_argument>(
                 [&] { writer.open(file, 160, 120, 25, VideoSettings{.bitrate = -1}); }),
             file.string() + ": bit rate must not be negative, got -1 bit/s");
-}
-
-// a full disk (/dev/full, written directly in fragmented mode) surfaces as an error naming
-// the file, from open() (the header is flushed at once), addFrame() or close(), for inline and
-// worker-thread encoding alike
-TEST(VideoWriterErrors, DiskFullIsReported) {
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
-  for (int queue : {0, 4}) {
-    SCOPED_TRACE("queue " + std::to_string(queue));
-    VideoWriter writer;
-    std::string message = "no exception";
-    try {
-      writer.open("/dev/full", 160, 120, 25,
-                  VideoSettings{.fragmented = true, .queueFrames = queue});
-      for (int k = 0; k < 200; ++k) writer.addFrame(syntheticFrame(160, 120, k));
-      writer.close();
-    } catch (const std::runtime_error& e) {
-      message = e.what();
-    }
-    EXPECT_EQ(message.rfind("/dev/full: ", 0), 0u) << message;
-    EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
-    try {
-      writer.close();
-    } catch (const std::runtime_error&) {
-      // the trailer cannot be written either
-    }
-    EXPECT_FALSE(writer.isOpen());
-  }
-  EXPECT_TRUE(fs::exists("/dev/full"));
 }
 
 // runs `body` in a forked child whose files may not grow past `limit` bytes; returns what
@@ -165,6 +175,37 @@ TEST(VideoWriterErrors, WriteErrorMidRecording) {
     EXPECT_NE(message.find(": cannot write a video packet: "), std::string::npos) << message;
     EXPECT_FALSE(fs::exists(file));
     EXPECT_FALSE(fs::exists(file.string() + ".part"));
+  }
+}
+
+// a full disk in fragmented mode, where every write goes straight to the file (the file may not
+// grow past 16 kB), surfaces as an error naming the file from open() (the header is flushed at
+// once), addFrame() or close(), inline and from the worker thread alike. (A device such as
+// /dev/full is refused before anything is written.)
+TEST(VideoWriterErrors, FragmentedWriteErrorIsReported) {
+  for (int queue : {0, 4}) {
+    SCOPED_TRACE("queue " + std::to_string(queue));
+    const fs::path file = testFolder() / ("fragmented_full" + std::to_string(queue) + ".mp4");
+    fs::remove(file);
+    const std::string message = inChildWithFileSizeLimit(16'000, [&] {
+      VideoWriter writer;
+      std::string text = "no exception";
+      try {
+        writer.open(file, 160, 120, 25, VideoSettings{.fragmented = true, .queueFrames = queue});
+        for (int k = 0; k < 200; ++k) writer.addFrame(syntheticFrame(160, 120, k));
+        writer.close();
+      } catch (const std::runtime_error& e) {
+        text = e.what();
+      }
+      try {
+        writer.close();
+      } catch (const std::runtime_error&) {
+        // the trailer cannot be written either
+      }
+      return text;
+    });
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("File too large"), std::string::npos) << message;
   }
 }
 
