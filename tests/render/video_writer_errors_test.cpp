@@ -145,6 +145,27 @@ std::string inChildWithFileSizeLimit(rlim_t limit, const std::function<std::stri
   return message;
 }
 
+// records `frames` synthetic frames of width x height at 25 fps; the first error's text, or
+// "no exception"
+std::string recordUntilAnError(const fs::path& file, int width, int height, int frames,
+                               const VideoSettings& settings) {
+  VideoWriter writer;
+  std::string text = "no exception";
+  try {
+    writer.open(file, width, height, 25, settings);
+    for (int k = 0; k < frames; ++k) writer.addFrame(syntheticFrame(width, height, k));
+    writer.close();
+  } catch (const std::runtime_error& e) {
+    text = e.what();
+  }
+  try {
+    writer.close();
+  } catch (const std::runtime_error&) {
+    // the index (or trailer) cannot be written either
+  }
+  return text;
+}
+
 // a write error in the middle of a recording (the file may not grow past 40 kB) is
 // reported with the file's name by addFrame() or close(), inline and from the worker
 // thread alike, and no partial file is left behind
@@ -154,21 +175,8 @@ TEST(VideoWriterErrors, WriteErrorMidRecording) {
     SCOPED_TRACE("queue " + std::to_string(queue));
     const fs::path file = folder / ("full" + std::to_string(queue) + ".mp4");
     const std::string message = inChildWithFileSizeLimit(40'000, [&] {
-      VideoWriter writer;
-      std::string text = "no exception";
-      try {
-        writer.open(file, 320, 240, 25, VideoSettings{.crf = 10, .queueFrames = queue});
-        for (int k = 0; k < 300; ++k) writer.addFrame(syntheticFrame(320, 240, k));
-        writer.close();
-      } catch (const std::runtime_error& e) {
-        text = e.what();
-      }
-      try {
-        writer.close();
-      } catch (const std::runtime_error&) {
-        // the index cannot be written either
-      }
-      return text;
+      return recordUntilAnError(file, 320, 240, 300,
+                                VideoSettings{.crf = 10, .queueFrames = queue});
     });
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
     EXPECT_NE(message.find("File too large"), std::string::npos) << message;
@@ -188,21 +196,8 @@ TEST(VideoWriterErrors, FragmentedWriteErrorIsReported) {
     const fs::path file = testFolder() / ("fragmented_full" + std::to_string(queue) + ".mp4");
     fs::remove(file);
     const std::string message = inChildWithFileSizeLimit(16'000, [&] {
-      VideoWriter writer;
-      std::string text = "no exception";
-      try {
-        writer.open(file, 160, 120, 25, VideoSettings{.fragmented = true, .queueFrames = queue});
-        for (int k = 0; k < 200; ++k) writer.addFrame(syntheticFrame(160, 120, k));
-        writer.close();
-      } catch (const std::runtime_error& e) {
-        text = e.what();
-      }
-      try {
-        writer.close();
-      } catch (const std::runtime_error&) {
-        // the trailer cannot be written either
-      }
-      return text;
+      return recordUntilAnError(file, 160, 120, 200,
+                                VideoSettings{.fragmented = true, .queueFrames = queue});
     });
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
     EXPECT_NE(message.find("File too large"), std::string::npos) << message;
