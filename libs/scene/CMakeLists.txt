@@ -6,7 +6,6 @@ bondsim_add_library(scene
     src/xml_text.cpp
     src/xml_reader.cpp
     src/xml_writer.cpp
-    src/atomic_file.cpp
     src/geometry_types.cpp
     src/values.cpp
     src/colour_names.cpp
@@ -32,4 +31,4 @@ bondsim_add_library(scene
     src/urdf_visuals.cpp
     src/urdf_tree.cpp
     src/urdf_import.cpp
-  PRIVATE_DEPS pugixml::pugixml Eigen3::Eigen urdfdom::urdfdom_model)
+  PRIVATE_DEPS bondsim::files pugixml::pugixml Eigen3::Eigen urdfdom::urdfdom_model)

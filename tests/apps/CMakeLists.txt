@@ -42,7 +42,7 @@ add_dependencies(cli_hybrid_test bondsim-cli)
 
 bondsim_add_gtest(cli_connect_test
   SOURCES cli_connect_test.cpp
-  LIBS bondsim_test_support
+  LIBS bondsim_test_support bondsim::ipc
   LABELS ipc e2e)
 target_compile_definitions(cli_connect_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"

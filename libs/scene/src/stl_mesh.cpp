@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
-#include "atomic_file.h"
 #include "bondsim/scene/scene_error.h"
+#include "file_access.h"
 #include "stl_ascii.h"
 
 namespace bondsim::scene {
@@ -81,11 +81,8 @@ Mesh parseStl(std::string_view bytes, const std::string& sourceName) {
 }
 
 Mesh readStl(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), 0, "cannot open STL file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parseStl(buffer.str(), file.string());
+  return parseStl(detail::readFileBounded(file, kMaxStlFileBytes, "cannot open STL file"),
+                  file.string());
 }
 
 std::string binaryStlBytes(const Mesh& mesh, std::string_view header) {

@@ -1,11 +1,13 @@
 #include "bondsim/scene/xml_reader.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
 #include <pugixml.hpp>
 
+#include "bondsim/files/line_index.h"
+#include "file_access.h"
 #include "xml_text.h"
 
 namespace bondsim::scene {
@@ -65,6 +67,7 @@ std::unique_ptr<Element> convert(const pugi::xml_node& node, const LineIndex& li
 }  // namespace
 
 Document readString(std::string_view xml, std::string sourceName) {
+  if (auto problem = files::leadingBomProblem(xml)) throw SceneError(sourceName, 1, *problem);
   const std::string text = normaliseLineEnds(xml);
   const LineIndex lines(text);
   pugi::xml_document doc;
@@ -96,12 +99,9 @@ Document readString(std::string_view xml, std::string sourceName) {
 }
 
 Document readFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), 0, "cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string(), 0, "read error");
-  return readString(buffer.str(), file.string());
+  return readString(
+      detail::readFileBounded(file, kMaxSceneFileBytes, "cannot open file for reading"),
+      file.string());
 }
 
 }  // namespace bondsim::scene

@@ -1,6 +1,8 @@
 // helpers of the XML readers: line numbers of byte offsets, line ends, error snippets
 #pragma once
 
+#include <bondsim/files/line_index.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -9,26 +11,8 @@
 
 namespace bondsim::scene::detail {
 
-/// maps byte offsets of one text to 1-based line numbers
-class LineIndex {
- public:
-  /// indexes the newlines of `text` (which must stay unchanged while offsets are looked up)
-  explicit LineIndex(std::string_view text) {
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] == '\n') newlines_.push_back(i);
-    }
-  }
-  /// the 1-based line of byte `offset`; 0 for a negative offset
-  int lineOf(std::ptrdiff_t offset) const {
-    if (offset < 0) return 0;
-    auto it =
-        std::lower_bound(newlines_.begin(), newlines_.end(), static_cast<std::size_t>(offset));
-    return static_cast<int>(it - newlines_.begin()) + 1;
-  }
-
- private:
-  std::vector<std::size_t> newlines_;
-};
+/// maps byte offsets of one text to 1-based line numbers (LF, CRLF and a lone CR end a line)
+using LineIndex = files::LineIndex;
 
 /// `xml` with CRLF turned into LF, so that a parser's byte offsets match the counted lines
 std::string normaliseLineEnds(std::string_view xml);
