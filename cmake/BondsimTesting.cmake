@@ -40,6 +40,8 @@ function(bondsim_add_gui_gtest name)
     BONDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   bondsim_target_defaults(${name})
   bondsim_add_display_test(${name} COMMAND $<TARGET_FILE:${name}> LABELS ${ARG_LABELS})
+  # a GTEST_SKIP inside shows as a skipped ctest test, which scripts/test.sh counts
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 # bondsim_add_qtest(<name> SOURCES ... LIBS ... LABELS ...): a QTest executable

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The BondSim demo: the FESTO Robotino follows the three-petal rose of the paper.
-# Installs what is missing, builds the `release` preset, starts the viewer with
+# Installs what is missing, builds the two programs it runs (the `release`
+# preset, through ccache), prints the time of each phase, starts the viewer with
 # the Robotino project and the pipe open, then runs the Robotino bond-graph model
 # connected to it.
 #   - With a display: the viewer window is live and the run follows the wall clock.
@@ -13,12 +14,21 @@ cd "$root"
 out=${BONDSIM_DEMO_OUT:-$root/demo-output}
 t_end=${BONDSIM_DEMO_T_END:-50}
 
+start=$(date +%s)
 bash scripts/install-deps.sh
+installed=$(date +%s)
+echo "demo.sh: set-up took $((installed - start)) s"
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 # paths relative to the checkout, so that clones in other folders share the cache
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
 cmake --preset release
-cmake --build --preset release
+# only the two programs the demo runs; scripts/test.sh builds everything
+cmake --build --preset release --target bondsim-cli bondsim3d
+built=$(date +%s)
+echo "demo.sh: build took $((built - installed)) s"
+# the phase times, printed however the demo ends
+trap 'end=$(date +%s); echo "demo.sh: total time $((end - start)) s (set-up $((installed - start)) s, build $((built - installed)) s, demo $((end - built)) s)"' EXIT
 
 viewer=$root/build/release/apps/bondsim3d/bondsim3d
 cli=$root/build/release/apps/bondsim-cli/bondsim-cli
