@@ -33,3 +33,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/CMakeLists.txt)
   add_subdirectory(models)
 endif()
+
+# cmake --install and cpack -G DEB
+include(BondsimInstall)
+include(BondsimPackage)

@@ -1,9 +1,10 @@
 # helpers for the test tree
 
-# bondsim_add_gtest(<name> SOURCES ... LIBS ... LABELS ...): a GoogleTest executable
-# whose tests are discovered one by one and carry the given ctest labels
+# bondsim_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [FIXTURES_REQUIRED f]): a
+# GoogleTest executable whose tests are discovered one by one and carry the given ctest
+# labels (and need the ctest fixture f)
 function(bondsim_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "FIXTURES_REQUIRED" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -13,6 +14,9 @@ function(bondsim_add_gtest name)
   set(props LABELS "${ARG_LABELS}")
   if(ARG_ENVIRONMENT)
     list(APPEND props ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  if(ARG_FIXTURES_REQUIRED)
+    list(APPEND props FIXTURES_REQUIRED ${ARG_FIXTURES_REQUIRED})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

@@ -6,10 +6,19 @@ add_library(bondsim_cli_app STATIC
   src/model_loading.cpp
   src/info_command.cpp
   src/run_command.cpp
-  src/plot_output.cpp)
+  src/plot_output.cpp
+  src/sweep_spec.cpp
+  src/sweep_manifest.cpp
+  src/sweep_options.cpp
+  src/sweep_command.cpp
+  src/run_metric.cpp
+  src/collect_command.cpp)
 target_include_directories(bondsim_cli_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::ipc bondsim::coupling bondsim::ui Qt6::Gui)
+target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::ipc bondsim::coupling bondsim::ui
+  bondsim::expr Qt6::Gui)
 target_compile_definitions(bondsim_cli_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}")
+# bondgraph has members named like the Qt keywords (signals)
+target_compile_definitions(bondsim_cli_app PRIVATE QT_NO_KEYWORDS)
 bondsim_target_defaults(bondsim_cli_app)
 
 add_executable(bondsim-cli main.cpp)

@@ -12,6 +12,7 @@ add_library(bondsim_modeller_app STATIC
   src/document_port_item.cpp
   src/document_tab.cpp
   src/edit_command.cpp
+  src/library_folder.cpp
   src/model_build.cpp
   src/model_document.cpp
   src/model_edits.cpp
@@ -30,6 +31,10 @@ target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgrap
   bondsim::expr bondsim::coupling bondsim::ui)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)
+# the installed model library, relative to the prefix (cmake/BondsimInstall.cmake)
+include(GNUInstallDirs)
+target_compile_definitions(bondsim_modeller_app PRIVATE
+  BONDSIM_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/bondsim")
 bondsim_target_defaults(bondsim_modeller_app)
 
 add_executable(bondsim main.cpp)

@@ -12,6 +12,7 @@
 #include "bondsim/ui/plot_widget.h"
 #include "src/build_panel.h"
 #include "src/document_tab.h"
+#include "src/library_folder.h"
 #include "src/model_document.h"
 #include "src/modeller_window.h"
 #include "src/output_pairs.h"
@@ -47,8 +48,9 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument("model", "bond-graph model files (*.bgm) to open");
-  const QCommandLineOption library("library", "library folder shown in the palette", "dir",
-                                   BONDSIM_LIBRARY_DIR);
+  const QCommandLineOption library(
+      "library", "library folder shown in the palette (default: the installed model library)",
+      "dir", bondsim::modeller::defaultLibraryFolder());
   const QCommandLineOption open("open", "open the document of a component, e.g. Osc.A", "path");
   const QCommandLineOption build("build", "build the model after opening it");
   const QCommandLineOption run("run", "run the model with its stored settings");

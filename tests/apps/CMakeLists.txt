@@ -140,3 +140,16 @@ bondsim_add_qtest(bondsim_robotino_test
   SOURCES bondsim_robotino_test.cpp
   LIBS bondsim_modeller_app
   LABELS e2e)
+
+# bondsim-cli sweep and collect: the pieces, then the program with GNU parallel and Slurm
+bondsim_add_gtest(cli_sweep_unit_test
+  SOURCES sweep_spec_test.cpp
+  LIBS bondsim_cli_app
+  LABELS unit)
+
+bondsim_add_gtest(cli_sweep_test
+  SOURCES cli_sweep_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_sweep_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_sweep_test bondsim-cli)

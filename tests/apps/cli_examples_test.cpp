@@ -7,37 +7,20 @@
 #include <map>
 #include <sstream>
 
+#include "closed_forms.h"
+#include "csv_table.h"
 #include "run_process.h"
 
 namespace {
 
+using bondsim::testing::maxError;
+using bondsim::testing::readCsvTable;
 using bondsim::testing::runProcess;
+using bondsim::testing::sineResponse;
+using bondsim::testing::stepResponse;
+using bondsim::testing::Table;
 
 const std::string kModels = std::string(BONDSIM_SOURCE_DIR) + "/models/examples/";
-
-/// A CSV table read back: column name -> values.
-struct Table {
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& operator[](const std::string& n) const { return columns.at(n); }
-};
-
-Table readCsv(const std::string& file) {
-  std::ifstream in(file);
-  Table t;
-  std::string line;
-  std::getline(in, line);
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) t.names.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    size_t i = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++i) {
-      t.columns[t.names.at(i)].push_back(std::stod(cell));
-    }
-  }
-  return t;
-}
 
 /// Runs a model and returns its table; fails the test on a non-zero exit.
 Table run(const std::string& model, std::vector<std::string> extra = {}) {
@@ -48,38 +31,7 @@ Table run(const std::string& model, std::vector<std::string> extra = {}) {
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = runProcess(BONDSIM_CLI, args);
   EXPECT_EQ(r.exitCode, 0) << r.output;
-  return readCsv(csv);
-}
-
-/// Step response of m x'' + b x' + k x = F (t >= t0), x(0) = x'(0) = 0.
-double stepResponse(double m, double b, double k, double F, double t0, double t) {
-  if (t < t0) return 0.0;
-  const double tau = t - t0, w0 = std::sqrt(k / m), zeta = b / (2.0 * std::sqrt(k * m));
-  const double wd = w0 * std::sqrt(1.0 - zeta * zeta);
-  return F / k *
-         (1.0 -
-          std::exp(-zeta * w0 * tau) *
-              (std::cos(wd * tau) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * tau)));
-}
-
-/// Response of m x'' + b x' + k x = F sin(w t), x(0) = x'(0) = 0.
-double sineResponse(double m, double b, double k, double F, double w, double t) {
-  const double D = (k - m * w * w) * (k - m * w * w) + (b * w) * (b * w);
-  const double A = F * (k - m * w * w) / D, B = -F * b * w / D;
-  const double s = b / (2.0 * m), wd = std::sqrt(k / m - s * s);
-  const double c1 = -B, c2 = (s * c1 - A * w) / wd;
-  return A * std::sin(w * t) + B * std::cos(w * t) +
-         std::exp(-s * t) * (c1 * std::cos(wd * t) + c2 * std::sin(wd * t));
-}
-
-/// Largest |column - f(t)| over the table.
-template <typename F>
-double maxError(const Table& t, const std::string& column, F f) {
-  double worst = 0.0;
-  for (size_t i = 0; i < t["time"].size(); ++i) {
-    worst = std::max(worst, std::abs(t[column][i] - f(t["time"][i])));
-  }
-  return worst;
+  return readCsvTable(csv);
 }
 
 constexpr double kRtol = 1e-6;

@@ -1,4 +1,4 @@
-#helpers shared by tests : running a child process and capturing its output
-add_library(bondsim_test_support STATIC run_process.cpp test_files.cpp)
-    target_include_directories(bondsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-        bondsim_target_defaults(bondsim_test_support)
+# helpers shared by tests: running a child process, reading its files, closed forms
+add_library(bondsim_test_support STATIC run_process.cpp test_files.cpp csv_table.cpp)
+target_include_directories(bondsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bondsim_target_defaults(bondsim_test_support)

@@ -1,8 +1,10 @@
 #include "cli_options.h"
 
+#include "collect_command.h"
 #include "info_command.h"
 #include "run_command.h"
 #include "run_options.h"
+#include "sweep_command.h"
 
 namespace bondsim::cli {
 
@@ -14,7 +16,18 @@ std::string usageText() {
          "  info MODEL [--json] [--set NAME=VALUE]...\n"
          "      equation counts, states, display channels, outputs and parameters\n"
          "  run MODEL [options]\n"
-         "      compile and solve the model with IDA\n\n"
+         "      compile and solve the model with IDA\n"
+         "  sweep MODEL --grid NAME=FROM:TO:COUNT|NAME=V1,V2 ... [--random NAME=normal(M,SD)\n"
+         "        |NAME=uniform(LO,HI) --samples N --seed S] --out DIR [--jobs N] [--slurm]\n"
+         "        [--serial] [--quiet] [-- RUN OPTIONS]\n"
+         "      write DIR/manifest.txt (a line per run: ID and its --set arguments) and run it\n"
+         "      through GNU parallel when installed (progress bar, DIR/joblog.tsv), else one\n"
+         "      run after another; --slurm writes DIR/slurm.sh (sbatch --array) instead\n"
+         "  sweep --resume --out DIR [--jobs N]\n"
+         "      finish an interrupted sweep: only the runs that did not finish\n"
+         "  collect DIR --metric AGG(EXPR) ... [--out FILE.csv] [--plot FILE.png]\n"
+         "      one CSV row per run (id, parameters, metrics) and a scatter plot; AGG is max,\n"
+         "      min, mean, rms, final, initial or integral of EXPR over the run's rows\n\n"
          "Options of run:\n"
          "  --t-end T              end time [s] (default: the model's)\n"
          "  --output-interval H    output every H seconds\n"
@@ -72,6 +85,18 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return 2;
     }
     return first == "info" ? runInfo(options, out, err) : runSimulation(options, out, err);
+  }
+  if (first == "sweep" || first == "collect") {
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    SweepOptions sweep;
+    CollectOptions collect;
+    const auto error =
+        first == "sweep" ? parseSweepOptions(rest, sweep) : parseCollectOptions(rest, collect);
+    if (error) {
+      err << "bondsim-cli: " << *error << "\n";
+      return 2;
+    }
+    return first == "sweep" ? runSweep(sweep, out, err) : runCollect(collect, out, err);
   }
   err << "bondsim-cli: unknown command '" << first << "' (see --help)\n";
   return 2;

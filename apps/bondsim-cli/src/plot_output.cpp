@@ -27,9 +27,6 @@ void PlotCollector::add(const dae::OutputRow& row) {
     all_[channels_.size() + i].push_back(row.outputs[i]);
 }
 
-namespace {
-
-// "WxH" in pixels
 std::pair<int, int> plotSize(const std::string& size) {
   int w = 0, h = 0;
   const size_t x = size.find('x');
@@ -41,7 +38,6 @@ std::pair<int, int> plotSize(const std::string& size) {
   return {w, h};
 }
 
-// text needs a gui application; the offscreen platform needs no display
 std::unique_ptr<QGuiApplication> guiForText() {
   std::unique_ptr<QGuiApplication> app;
   if (QGuiApplication::instance() == nullptr) {
@@ -59,8 +55,6 @@ std::unique_ptr<QGuiApplication> guiForText() {
   }
   return app;
 }
-
-}  // namespace
 
 void PlotCollector::save(const std::string& file, const std::string& size,
                          const std::string& title) const {

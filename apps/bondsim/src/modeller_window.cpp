@@ -24,6 +24,7 @@
 #include "diagram_scene.h"
 #include "diagram_view.h"
 #include "document_tab.h"
+#include "library_folder.h"
 #include "model_document.h"
 #include "model_edits.h"
 #include "palette_widget.h"
@@ -42,8 +43,7 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     : QMainWindow(parent),
       documents_(new QTabWidget),
       undo_(new QUndoGroup(this)),
-      palette_(new PaletteWidget(libraryFolder.isEmpty() ? QString(BONDSIM_LIBRARY_DIR)
-                                                         : libraryFolder)),
+      palette_(new PaletteWidget(libraryFolder.isEmpty() ? defaultLibraryFolder() : libraryFolder)),
       build_(new BuildPanel),
       plots_(new PlotPanel),
       run_(new RunPanel(plots_)) {

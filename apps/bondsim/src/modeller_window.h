@@ -27,7 +27,7 @@ class ModellerWindow : public QMainWindow {
 
  public:
   /// A window with no model open; `libraryFolder` fills the palette's library group
-  /// (models/library of the source tree when empty).
+  /// (defaultLibraryFolder() when empty).
   explicit ModellerWindow(QWidget* parent = nullptr, const QString& libraryFolder = {});
   ~ModellerWindow() override;
   /// The tab widget holding the models.

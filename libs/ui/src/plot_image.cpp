@@ -143,11 +143,17 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
         continue;
       }
       const QPointF p(px(s.x[k]), py(s.y[k]));
-      pen ? path.lineTo(p) : path.moveTo(p);
+      if (s.markers) {
+        path.addEllipse(p, 3.0, 3.0);
+      } else {
+        pen ? path.lineTo(p) : path.moveTo(p);
+      }
       pen = true;
     }
     painter.setPen(QPen(kPalette[i % std::size(kPalette)], 1.6));
+    if (s.markers) painter.setBrush(kPalette[i % std::size(kPalette)]);
     painter.drawPath(path);
+    painter.setBrush(Qt::NoBrush);
   }
   painter.setClipping(false);
 

@@ -10,6 +10,7 @@ struct PlotSeries {
   std::string name;       ///< legend text
   std::vector<double> x;  ///< abscissae, unit of the x axis
   std::vector<double> y;  ///< ordinates, unit of the y axis
+  bool markers = false;   ///< a dot at each point and no line (a scatter plot)
 };
 
 /// What a plot shows: a title, axis labels and curves.
