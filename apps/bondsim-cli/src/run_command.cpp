@@ -126,7 +126,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           << (st.quadratureEvaluations > 0
                   ? std::to_string(st.quadratureEvaluations) + " quadrature evaluations, "
                   : std::string())
-          << "wall time " << formatCsvNumber(st.wallTimeSeconds) << " s\n";
+          << "wall time "
+          << formatCsvNumber(st.wallTimeSeconds) << " s\n";
     }
     (void)out;
     if (lostViewer && options.onViewerLost == "stop") {
