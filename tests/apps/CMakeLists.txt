@@ -153,3 +153,11 @@ bondsim_add_gtest(cli_sweep_test
   LABELS e2e)
 target_compile_definitions(cli_sweep_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_sweep_test bondsim-cli)
+
+# docs/elements.md and its examples in docs/elements/
+bondsim_add_gtest(element_examples_test
+  SOURCES element_examples_test.cpp
+  LIBS bondsim::bondgraph bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(element_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(element_examples_test bondsim-cli)
