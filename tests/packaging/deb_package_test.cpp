@@ -105,21 +105,42 @@ TEST(DebPackage, DesktopFilesIconsAndManPagesAreInstalled) {
   EXPECT_TRUE(fs::exists(kShare / "models/robotino/Projects/Robotino.xml"));
 }
 
-TEST(DebPackage, FileTypesAreKnownByNameAndByRootElement) {
+TEST(DebPackage, FileTypesAreKnownByName) {
   // Qt reads the installed shared-mime-info package when its folder is on XDG_DATA_DIRS
-  const fs::path mime = kPrefix / "share/mime/packages/bondsim.xml";
-  ASSERT_TRUE(fs::exists(mime));
+  ASSERT_TRUE(fs::exists(kPrefix / "share/mime/packages/bondsim.xml"));
   setenv("XDG_DATA_DIRS", ((kPrefix / "share").string() + ":/usr/share").c_str(), 1);
   QMimeDatabase db;
-  const auto byFile = [&](const fs::path& f) {
+  const auto byName = [&](const fs::path& f) {
     return db.mimeTypeForFile(QString::fromStdString(f.string())).name().toStdString();
   };
-  EXPECT_EQ(byFile(kShare / "models/examples/rlc.bgm"), "application/x-bondsim-model");
-  EXPECT_EQ(byFile(kShare / "models/library/Oscillator.bgc"), "application/x-bondsim-component");
-  // scene files end in .xml: their root element (project, robot, object) names the type
-  for (const char* scene : {"Projects/Robotino.xml", "Robots/Robotino.xml", "Objects/Ground.xml"}) {
-    EXPECT_EQ(byFile(kShare / "models/robotino" / scene), "application/x-bondsim-scene+xml")
-        << scene;
+  EXPECT_EQ(byName(kShare / "models/examples/rlc.bgm"), "application/x-bondsim-model");
+  EXPECT_EQ(byName(kShare / "models/library/Oscillator.bgc"), "application/x-bondsim-component");
+}
+
+TEST(DebPackage, FileTypesAreKnownByRootElement) {
+  // what dpkg's trigger does on a real install: the database made from the packages
+  const fs::path mime = kPrefix / "share/mime";
+  const auto update = runProcess("/usr/bin/update-mime-database", {mime.string()});
+  ASSERT_EQ(update.exitCode, 0) << update.output;
+  // copies without a telling name: only their content (the root element) can decide
+  const fs::path dir = fs::path(PACKAGE_DIR) / "unnamed";
+  fs::create_directories(dir);
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"models/robotino/Projects/Robotino.xml", "application/x-bondsim-scene+xml"},
+      {"models/robotino/Robots/Robotino.xml", "application/x-bondsim-scene+xml"},
+      {"models/robotino/Objects/Ground.xml", "application/x-bondsim-scene+xml"},
+      {"models/examples/rlc.bgm", "application/x-bondsim-model"},
+      {"models/library/Oscillator.bgc", "application/x-bondsim-component"}};
+  for (size_t i = 0; i < files.size(); ++i) {
+    const fs::path copy = dir / ("file" + std::to_string(i));
+    fs::copy_file(kShare / files[i].first, copy, fs::copy_options::overwrite_existing);
+    // GIO, the file type look-up of the desktop, on the installed database
+    const auto r = runProcess(
+        "/usr/bin/env", {"XDG_DATA_DIRS=" + (kPrefix / "share").string() + ":/usr/share",
+                         "/usr/bin/gio", "info", "-a", "standard::content-type", copy.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("standard::content-type: " + files[i].second + "\n"), std::string::npos)
+        << files[i].first << ": " << r.output;
   }
 }
 
