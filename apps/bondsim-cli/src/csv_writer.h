@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,10 @@ namespace bondsim::cli {
 /// Formats a double in the shortest text that reads back exactly, with '.' as
 /// the decimal point whatever the locale ("nan", "inf" and "-inf" for the rest).
 std::string formatCsvNumber(double value);
+
+/// A finite number written in C syntax ("1.5", "-2e-3"), read the same in every locale;
+/// nullopt for anything else (trailing text, inf, nan).
+std::optional<double> parseFiniteNumber(const std::string& text);
 
 /// Quotes a CSV header cell when it holds a comma, a quote or a line break.
 std::string csvCell(const std::string& text);

@@ -5,19 +5,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "csv_writer.h"
+
 namespace bondsim::cli {
 
 namespace {
-
-// a finite number, read the same in every locale
-std::optional<double> toNumber(const std::string& text) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    return std::nullopt;
-  }
-  return v;
-}
 
 // channel names are short words of letters, digits, '-' and '_'
 bool isChannelWord(const std::string& word) {
@@ -44,7 +36,7 @@ std::optional<std::string> parseRunOptions(const std::string& command,
     auto number = [&](std::optional<double>& into, bool positive) -> std::optional<std::string> {
       std::string text;
       if (auto err = value(text)) return err;
-      const auto v = toNumber(text);
+      const auto v = parseFiniteNumber(text);
       if (!v || (positive && *v <= 0.0) || *v < 0.0) {
         return "option " + a + " expects a " + (positive ? "positive" : "non-negative") +
                " number, got '" + text + "'";
@@ -57,7 +49,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       std::string text;
       if ((err = value(text))) return err;
       const size_t eq = text.find('=');
-      const auto v = eq == std::string::npos ? std::nullopt : toNumber(text.substr(eq + 1));
+      const auto v =
+          eq == std::string::npos ? std::nullopt : parseFiniteNumber(text.substr(eq + 1));
       if (eq == std::string::npos || eq == 0 || !v) {
         return "--set expects NAME=VALUE with a number, got '" + text + "'";
       }

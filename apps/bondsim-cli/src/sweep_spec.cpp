@@ -5,19 +5,11 @@
 #include <random>
 #include <sstream>
 
+#include "csv_writer.h"
+
 namespace bondsim::cli {
 
 namespace {
-
-// a finite number, read the same in every locale
-std::optional<double> number(const std::string& text) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    return std::nullopt;
-  }
-  return v;
-}
 
 // parameter names as --set takes them: letters, digits, '_' and '.', not starting with a digit
 bool isParameterName(const std::string& name) {
@@ -47,7 +39,7 @@ std::optional<std::string> parseGrid(const std::string& text, GridAxis& out) {
   const std::string rest = text.substr(eq + 1);
   const auto range = split(rest, ':');
   if (range.size() == 3) {
-    const auto from = number(range[0]), to = number(range[1]);
+    const auto from = parseFiniteNumber(range[0]), to = parseFiniteNumber(range[1]);
     int count = 0;
     const auto [end, ec] =
         std::from_chars(range[2].data(), range[2].data() + range[2].size(), count);
@@ -61,7 +53,7 @@ std::optional<std::string> parseGrid(const std::string& text, GridAxis& out) {
     return std::nullopt;
   }
   for (const std::string& item : split(rest, ',')) {
-    const auto v = number(item);
+    const auto v = parseFiniteNumber(item);
     if (!v) return bad;
     out.values.push_back(*v);
   }
@@ -82,7 +74,7 @@ std::optional<std::string> parseRandom(const std::string& text, RandomParameter&
   const std::string kind = call.substr(0, open);
   const auto args = split(call.substr(open + 1, call.size() - open - 2), ',');
   if ((kind != "normal" && kind != "uniform") || args.size() != 2) return bad;
-  const auto a = number(args[0]), b = number(args[1]);
+  const auto a = parseFiniteNumber(args[0]), b = parseFiniteNumber(args[1]);
   if (!a || !b) return bad;
   out.normal = kind == "normal";
   out.a = *a;
