@@ -163,3 +163,24 @@ target_compile_definitions(arm3_connected_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(arm3_connected_test bondsim-cli bondsim3d)
+
+# bondsim-cli sweep and collect: the pieces, then the program with GNU parallel and Slurm
+bondsim_add_gtest(cli_sweep_unit_test
+  SOURCES sweep_spec_test.cpp
+  LIBS bondsim_cli_app
+  LABELS unit)
+
+bondsim_add_gtest(cli_sweep_test
+  SOURCES cli_sweep_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_sweep_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_sweep_test bondsim-cli)
+
+# docs/elements.md and its examples in docs/elements/
+bondsim_add_gtest(element_examples_test
+  SOURCES element_examples_test.cpp
+  LIBS bondsim::bondgraph bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(element_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(element_examples_test bondsim-cli)
