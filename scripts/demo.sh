@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The BondSim demo: the FESTO Robotino follows the three-petal rose of the paper.
+# The BondSim demo: the FESTO Robotino follows the three-petal rose of the paper
+# (`--model robotino`, the default), or the three-joint arm of models/arm3 draws
+# its quintic move (`--model arm3`).
 # Installs what is missing, builds the two programs it runs (the `release`
 # preset, through ccache), prints the time of each phase, starts the viewer with
 # the Robotino project and the pipe open, then runs the Robotino bond-graph model
@@ -7,10 +9,34 @@
 #   - With a display: the viewer window is live and the run follows the wall clock.
 #   - Without one: the viewer renders under xvfb-run, the run goes as fast as the
 #     viewer answers, and the outputs land in the folder printed at the end
-#     (default demo-output/): robotino.mp4, robotino.csv and robotino_path.png.
+#     (default demo-output/): NAME.mp4, NAME.csv and a plot NAME_*.png.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
+name=robotino
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --model)
+      name=${2:-}
+      shift 2 || { echo "demo.sh: --model needs a name (robotino or arm3)" >&2; exit 2; }
+      ;;
+    --help | -h)
+      echo "usage: bash scripts/demo.sh [--model robotino|arm3]"
+      exit 0
+      ;;
+    *)
+      echo "demo.sh: unknown option '$1' (usage: bash scripts/demo.sh [--model robotino|arm3])" >&2
+      exit 2
+      ;;
+  esac
+done
+case "$name" in
+  robotino | arm3) ;;
+  *)
+    echo "demo.sh: no demo model '$name' (there are robotino and arm3)" >&2
+    exit 2
+    ;;
+esac
 out=${BONDSIM_DEMO_OUT:-$root/demo-output}
 t_end=${BONDSIM_DEMO_T_END:-50}
 
@@ -32,13 +58,23 @@ trap 'end=$(date +%s); echo "demo.sh: total time $((end - start)) s (set-up $((i
 
 viewer=$root/build/release/apps/bondsim3d/bondsim3d
 cli=$root/build/release/apps/bondsim-cli/bondsim-cli
-project=$root/models/robotino/Projects/Robotino.xml
-model=$root/models/robotino/robotino.bgm
 channel="demo-$$"
 mkdir -p "$out"
-run_args=(run "$model" --t-end "$t_end" --output-interval 0.02 --max-step 0.02 --rtol 1e-6
-  --atol 1e-6 --suppress-alg --connect "$channel" --fps 20 --out "$out/robotino.csv"
-  --plot "$out/robotino_path.png" --plot-xy Xref:Yref,Xc:Yc --plot-size 900x900)
+if [[ $name == robotino ]]; then
+  project=$root/models/robotino/Projects/Robotino.xml
+  model=$root/models/robotino/robotino.bgm
+  run_args=(run "$model" --t-end "$t_end" --output-interval 0.02 --max-step 0.02 --rtol 1e-6
+    --atol 1e-6 --suppress-alg --connect "$channel" --fps 20 --out "$out/robotino.csv"
+    --plot "$out/robotino_path.png" --plot-xy Xref:Yref,Xc:Yc --plot-size 900x900)
+  record_args=(--size 1280x720 --camera iso --zoom 1.8 --time-stamp --trace Robotino/center)
+else
+  project=$root/models/arm3/Projects/Arm3.xml
+  model=$root/models/arm3/arm3.bgm
+  run_args=(run "$model" --connect "$channel" --fps 20 --out "$out/arm3.csv"
+    --plot "$out/arm3_tracking.png" --plot-size 1000x500
+    --plot-xy time_s:tip_err,time_s:Tracking.e1,time_s:Tracking.e2,time_s:Tracking.e3)
+  record_args=(--size 960x720 --time-stamp --trace Arm3/tool)
+fi
 
 if [[ -n "${DISPLAY:-}" ]]; then
   echo "demo: live, in real time; close the viewer window when you are done"
@@ -49,8 +85,8 @@ if [[ -n "${DISPLAY:-}" ]]; then
 else
   echo "demo: no display; rendering under xvfb-run, as fast as the viewer answers"
   xvfb-run -a -s "-screen 0 1920x1080x24" env QT_XCB_GL_INTEGRATION=xcb_glx \
-    "$viewer" --serve "$channel" --sessions 1 --record "$out/robotino.mp4" --fps 20 \
-    --size 1280x720 --camera iso --zoom 1.8 --time-stamp --trace Robotino/center "$project" &
+    "$viewer" --serve "$channel" --sessions 1 --record "$out/$name.mp4" --fps 20 \
+    "${record_args[@]}" "$project" &
   viewer_pid=$!
   status=0
   "$cli" "${run_args[@]}" --pace fast --connect-timeout 60 || status=$?

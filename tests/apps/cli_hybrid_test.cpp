@@ -20,8 +20,7 @@ std::vector<std::vector<std::string>> readRows(const std::string& file) {
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> cells;
     std::size_t start = 0;
-    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos;
-         start = comma + 1)
+    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
       cells.push_back(line.substr(start, comma - start));
     cells.push_back(line.substr(start));
     rows.push_back(cells);
@@ -38,17 +37,15 @@ std::string scratch(const std::string& name) {
 TEST(CliHybrid, EventRowsShowTheValuesBeforeAndAfterTheEvent) {
   // the mass stops at t = 0.75, an output time: the friction drops from Fc = 4 to 0 there
   const std::string csv = scratch("cli_hybrid_event_rows.csv");
-  const auto r = runProcess(BONDSIM_CLI, {"run",
-                                          BONDSIM_SOURCE_DIR
-                                          "/models/examples/hybrid/coulomb_friction.bgm",
-                                          "--event-rows", "--out", csv, "--quiet"});
+  const auto r = runProcess(
+      BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/examples/hybrid/coulomb_friction.bgm",
+                    "--event-rows", "--out", csv, "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto rows = readRows(csv);
   ASSERT_EQ(rows.size(), 1u + 201u + 1u);  // header, the grid, one more row at the event
   const auto& header = rows.front();
   const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
-                                    header.begin());
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   const std::size_t friction = column("friction");
   ASSERT_LT(friction, header.size());
@@ -64,8 +61,8 @@ TEST(CliHybrid, AChatteringModelStopsNamingTheOperationAndKeepsItsRows) {
   std::filesystem::remove(csv);
   std::filesystem::remove(csv + ".partial");
   const auto r = runProcess(
-      BONDSIM_CLI,
-      {"run", BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_chattering_friction.bgm", "--out", csv});
+      BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_chattering_friction.bgm",
+                    "--out", csv});
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("the mode of 'sign(Friction.f)' of component 'Friction' chatters"),
             std::string::npos)

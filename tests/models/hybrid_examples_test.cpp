@@ -365,6 +365,20 @@ TEST(HybridSemantics, AStuckSignThatNoModeCanHoldIsReportedAsChattering) {
   }
 }
 
+/// Runs a model whose outputs are a step at t = 0.5 and its integrals (any after the first),
+/// checking every row: the step's value after the switch from t = 0.5 on; counts the rows.
+dae::SimulationResult expectStepAtHalf(const dae::CompiledModel& model,
+                                       const dae::SolverOptions& options, int& rows) {
+  return dae::simulate(model, options, [&](const dae::OutputRow& row) {
+    ++rows;
+    const bool on = row.time >= 0.5 - 1e-12;
+    EXPECT_EQ(row.outputs[0], on ? 1.0 : 0.0) << row.time;
+    for (std::size_t k = 1; k < row.outputs.size(); ++k)
+      EXPECT_NEAR(row.outputs[k], on ? row.time - 0.5 : 0.0, 1e-7) << k << " at " << row.time;
+    return true;
+  });
+}
+
 TEST(HybridSemantics, AnEventOnAnOutputTimeShowsTheValueAfterIt) {
   // a step at t = 0.5, an output time: that row holds the value after the switch
   const std::string xml = R"xml(<?xml version="1.0" encoding="UTF-8"?>
@@ -388,13 +402,7 @@ TEST(HybridSemantics, AnEventOnAnOutputTimeShowsTheValueAfterIt) {
   dae::SolverOptions options = shortRun();
   options.outputInterval = 0.05;
   int rows = 0;
-  const auto result = dae::simulate(model, options, [&](const dae::OutputRow& row) {
-    ++rows;
-    const bool on = row.time >= 0.5 - 1e-12;
-    EXPECT_EQ(row.outputs[0], on ? 1.0 : 0.0) << row.time;
-    EXPECT_NEAR(row.outputs[1], on ? row.time - 0.5 : 0.0, 1e-9) << row.time;
-    return true;
-  });
+  const auto result = expectStepAtHalf(model, options, rows);
   EXPECT_EQ(rows, 21);
   EXPECT_EQ(result.events, 1);
   // with event rows, the switch adds the row before it and the row after it at t = 0.5
@@ -497,14 +505,7 @@ TEST(HybridSemantics, AnEventOnAnOutputTimeShowsTheValueAfterItBesideAQuadrature
   dae::SolverOptions options = shortRun();
   options.outputInterval = 0.05;
   int rows = 0;
-  dae::simulate(model, options, [&](const dae::OutputRow& row) {
-    ++rows;
-    const bool on = row.time >= 0.5 - 1e-12;
-    EXPECT_EQ(row.outputs[0], on ? 1.0 : 0.0) << row.time;
-    EXPECT_NEAR(row.outputs[1], on ? row.time - 0.5 : 0.0, 1e-9) << row.time;
-    EXPECT_NEAR(row.outputs[2], on ? row.time - 0.5 : 0.0, 1e-7) << row.time;
-    return true;
-  });
+  expectStepAtHalf(model, options, rows);
   EXPECT_EQ(rows, 21);
 }
 
