@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QDropEvent>
+#include <QGroupBox>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QPushButton>
@@ -397,6 +398,33 @@ class ModellerEditorTest : public QObject {
     QCOMPARE(dialog.parameters().size(), std::size_t(2));
     QCOMPARE(dialog.parameters()[1].units, std::string("kg"));
     QCOMPARE(expressionError("sin(t"), QString("column 6: expected ')' after function arguments"));
+  }
+
+  // an element's start guesses have their own group; a given one is shown, checked and kept
+  void parameterDialogEditsStartGuesses() {
+    auto c = makeComponent(ElementKind::R, "RA", {0, 0});
+    c.properties.push_back({"f", "Ca*sign(e)*sqrt(abs(e))"});
+    c.properties.push_back({"e_start", "P0/2"});
+    ParameterDialog dialog(c);
+    dialog.show();
+    QLineEdit* guess = dialog.propertyEdit("e_start");
+    QVERIFY(guess != nullptr);
+    QCOMPARE(guess->text(), QString("P0/2"));
+    QVERIFY(dialog.propertyEdit("f_start") != nullptr);
+    QVERIFY(dialog.propertyEdit("f_start")->text().isEmpty());
+    auto* box = qobject_cast<QGroupBox*>(guess->parentWidget());
+    QVERIFY(box != nullptr);
+    QVERIFY(box->title().startsWith("Start guesses"));
+    QTest::keyClicks(dialog.propertyEdit("f_start"), "1 +");
+    QVERIFY(dialog.errorText().startsWith("f_start: column "));
+    dialog.propertyEdit("f_start")->clear();
+    QVERIFY(dialog.isValid());
+    const auto properties = dialog.properties();
+    QCOMPARE(properties.size(), std::size_t(2));
+    QCOMPARE(properties[1].name, std::string("e_start"));
+    QCOMPARE(properties[1].value, std::string("P0/2"));
+    const QString shot = QString::fromStdString(BONDSIM_BINARY_DIR) + "/parameter_dialog_start.png";
+    QVERIFY(dialog.grab().save(shot));
   }
 
   // zoom keeps a sane range and the grid can be switched off

@@ -2,7 +2,7 @@
 
 #include <system_error>
 
-#include "atomic_file.h"
+#include "file_access.h"
 #include "bondsim/scene/attribute_spec.h"
 #include "bondsim/scene/document_validator.h"
 #include "bondsim/scene/model_ids.h"
