@@ -12,6 +12,8 @@
 #include <QTest>
 #include <functional>
 
+#include <map>
+
 #include "bondsim/bondgraph/model_compare.h"
 #include "bondsim_gui_helpers.h"
 #include "component_factory.h"
@@ -419,10 +421,11 @@ class ModellerEditorTest : public QObject {
     QVERIFY(dialog.errorText().startsWith("f_start: column "));
     dialog.propertyEdit("f_start")->clear();
     QVERIFY(dialog.isValid());
-    const auto properties = dialog.properties();
-    QCOMPARE(properties.size(), std::size_t(2));
-    QCOMPARE(properties[1].name, std::string("e_start"));
-    QCOMPARE(properties[1].value, std::string("P0/2"));
+    // the guess given is kept, the empty one is not written
+    std::map<std::string, std::string> properties;
+    for (const auto& p : dialog.properties()) properties[p.name] = p.value;
+    QCOMPARE(properties["e_start"], std::string("P0/2"));
+    QVERIFY(properties.count("f_start") == 0);
     const QString shot = QString::fromStdString(BONDSIM_BINARY_DIR) + "/parameter_dialog_start.png";
     QVERIFY(dialog.grab().save(shot));
   }
