@@ -152,7 +152,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   d.n = d.unknownNames.size();
-  // an algebraic unknown given explicitly by a law with kinks (abs, sign, a switched branch,
+  // an algebraic unknown given explicitly by a law with a kink or an unbounded slope (abs,
   // sqrt) leaves IDA's local error test: its accuracy is its arguments', and at a root its own
   // derivatives are unbounded (an orifice flow Cv sqrt|dp| as the flow reverses)
   for (std::size_t i = d.states; i < d.n; ++i) {

@@ -31,9 +31,8 @@ bool hasKinks(const Expr& e) {
   while (!stack.empty()) {
     const Expr x = stack.back();
     stack.pop_back();
-    if (x.isVariable() && x.name().rfind("event:", 0) == 0) return true;
     if (x.args().empty() || !seen.insert(x.id()).second) continue;
-    if (x.op() == Op::Abs || x.op() == Op::Sqrt || x.op() == Op::Cond) return true;
+    if (x.op() == Op::Abs || x.op() == Op::Sqrt) return true;
     for (const Expr& a : x.args()) stack.push_back(a);
   }
   return false;

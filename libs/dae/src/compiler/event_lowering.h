@@ -44,8 +44,8 @@ struct DiscreteEvent {
   std::size_t roots;      ///< number of root functions (2 each)
 };
 
-/// True if e holds an operation whose derivative jumps or is unbounded somewhere: abs, sqrt, a
-/// held event value (sign, relation, min, max, floor, mod) or a conditional.
+/// True if e holds an operation whose derivative in its argument jumps or is unbounded: abs or
+/// sqrt (a held mode is smooth between its events and does not count).
 bool hasKinks(const expr::Expr& e);
 
 /// The distinct non-constant arguments x of abs(x) in `residuals` (each a kink root).
