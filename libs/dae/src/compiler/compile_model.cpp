@@ -153,15 +153,24 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   d.n = d.unknownNames.size();
   // an algebraic unknown given explicitly by a law with a kink or an unbounded slope (abs,
-  // sqrt) leaves IDA's local error test: its accuracy is its arguments', and at a root its own
-  // derivatives are unbounded (an orifice flow Cv sqrt|dp| as the flow reverses)
+  // sqrt, a mode switched by the unknowns) leaves IDA's local error test: its accuracy is its
+  // arguments', and at a root its own derivatives are unbounded (an orifice flow Cv sqrt|dp| as the
+  // flow reverses)
+  std::set<std::string> switchedSlots;
+  for (const auto& ev : lowering.events()) {
+    bool readsUnknowns = false;
+    for (const Expr& arg : {reduce(ev.a), reduce(ev.b)}) {
+      for (const auto& v : expr::freeVariables(arg)) readsUnknowns = readsUnknowns || v != "t";
+    }
+    if (readsUnknowns) switchedSlots.insert(ev.value);
+  }
   for (std::size_t i = d.states; i < d.n; ++i) {
     const Expr& r = residuals[i];
     if (r.op() != expr::Op::Sub || !r.arg(0).isVariable()) continue;
     const auto unknown = std::find(d.unknownNames.begin() + static_cast<long>(d.states),
                                    d.unknownNames.end(), r.arg(0).name());
     if (unknown == d.unknownNames.end() || expr::dependsOn(r.arg(1), *unknown)) continue;
-    if (compiler::hasKinks(r.arg(1)))
+    if (compiler::hasKinks(r.arg(1), switchedSlots))
       d.errorControlled[static_cast<std::size_t>(unknown - d.unknownNames.begin())] = false;
   }
   compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model,

@@ -6,6 +6,7 @@
 #include <bondsim/expr/substitute.h>
 
 #include <algorithm>
+#include <set>
 #include <unordered_set>
 
 namespace bondsim::dae::compiler {
@@ -25,12 +26,13 @@ bool isSwitchKind(EventKind kind) {
   return kind != EventKind::Mod && kind != EventKind::Floor && kind != EventKind::Kink;
 }
 
-bool hasKinks(const Expr& e) {
+bool hasKinks(const Expr& e, const std::set<std::string>& switchedSlots) {
   std::unordered_set<const void*> seen;
   std::vector<Expr> stack{e};
   while (!stack.empty()) {
     const Expr x = stack.back();
     stack.pop_back();
+    if (x.isVariable() && switchedSlots.count(x.name())) return true;
     if (x.args().empty() || !seen.insert(x.id()).second) continue;
     if (x.op() == Op::Abs || x.op() == Op::Sqrt) return true;
     for (const Expr& a : x.args()) stack.push_back(a);

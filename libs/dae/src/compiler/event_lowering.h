@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -44,9 +45,10 @@ struct DiscreteEvent {
   std::size_t roots;      ///< number of root functions (2 each)
 };
 
-/// True if e holds an operation whose derivative in its argument jumps or is unbounded: abs or
-/// sqrt (a held mode is smooth between its events and does not count).
-bool hasKinks(const expr::Expr& e);
+/// True if e holds an operation whose derivative jumps or is unbounded: abs, sqrt, or one of
+/// `switchedSlots` (the held values of events whose switching functions read unknowns; a mode
+/// switched by time alone is smooth in the unknowns and does not count).
+bool hasKinks(const expr::Expr& e, const std::set<std::string>& switchedSlots);
 
 /// The distinct non-constant arguments x of abs(x) in `residuals` (each a kink root).
 std::vector<expr::Expr> absArguments(const std::vector<expr::Expr>& residuals);
