@@ -25,6 +25,7 @@ bondsim_add_library(dae
     src/compiler/event_lowering.cpp
     src/compiler/event_modes.cpp
     src/compiler/structural_analysis.cpp
+    src/compiler/error_control.cpp
     src/compiler/trivial_elimination.cpp
     src/compiler/output_partition.cpp
     src/compiler/compile_steps.cpp

@@ -27,5 +27,6 @@ bondsim_add_gtest(dae_compiler_tests
     compiler_error_test.cpp
     compiler_signal_test.cpp
     compiler_partition_test.cpp
+    compiler_tolerance_test.cpp
   LIBS bondsim::dae bondsim::expr bondsim::bondgraph
   LABELS unit)

@@ -141,10 +141,10 @@ TEST_P(HybridExample, QuadraticDragFromRestAndThroughTheTurningPoint) {
       run, "drag2", [&](double t) { return cd * thrown(t) * std::abs(thrown(t)); }, cd * v0 * v0);
 }
 
-// with elimination only: without it the flow reversal still ends in a Newton failure at the
-// crossing (the orifice's slope is unbounded there), a known gap of the hybrid-semantics issue
-TEST(HybridExamples, TwoTanksWhoseLevelsCrossInBothWritings) {
-  const ExampleRun run = runExample("two_tanks.bgm", true);
+// without elimination the orifice flow's aliases at the junctions leave the error test too: at
+// the crossing the flow has an unbounded slope in time
+TEST_P(HybridExample, TwoTanksWhoseLevelsCrossInBothWritings) {
+  const ExampleRun run = runExample("two_tanks.bgm", GetParam());
   const double cv = 1, cv2 = 0.5, qin = 1, area = 1;
   const auto orifice = [](double c, double e) {
     return c * (e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0)) * std::sqrt(std::abs(e));

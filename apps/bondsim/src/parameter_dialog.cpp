@@ -44,6 +44,7 @@ ParameterDialog::ParameterDialog(const bondgraph::Component& c, QWidget* parent)
     const std::string* value = c.property(n);
     auto* edit = new QLineEdit(value != nullptr ? QString::fromStdString(*value) : QString());
     edit->setObjectName(QString::fromStdString("property_" + n));
+    if (n == "rtol" || n == "atol") edit->setPlaceholderText(tr("the run's (optional)"));
     form->addRow(QString::fromStdString(n), edit);
     properties_.push_back({QString::fromStdString(n), edit, !bondgraph::isTextProperty(n)});
     connect(edit, &QLineEdit::textChanged, this, &ParameterDialog::validate);

@@ -129,9 +129,9 @@ std::vector<std::string> propertyNames(ElementKind kind) {
     case ElementKind::SF:
       return {"f"};
     case ElementKind::C:
-      return {"e", "q0"};
+      return {"e", "q0", "rtol", "atol"};
     case ElementKind::I:
-      return {"f", "p0"};
+      return {"f", "p0", "rtol", "atol"};
     case ElementKind::R:
       return {"e", "f"};
     case ElementKind::TF:
@@ -142,7 +142,7 @@ std::vector<std::string> propertyNames(ElementKind kind) {
     case ElementKind::Function:
       return {"y"};
     case ElementKind::Integrator:
-      return {"y0", "error-control"};
+      return {"y0", "error-control", "rtol", "atol"};
     case ElementKind::Summator:
       return {"signs"};
     case ElementKind::Gain:

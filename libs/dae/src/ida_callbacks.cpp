@@ -106,6 +106,19 @@ int rootCallback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* u
   }
 }
 
+int errorWeightCallback(N_Vector y, N_Vector ewt, void* userData) {
+  const auto& context = *static_cast<CallbackContext*>(userData);
+  const double* w = N_VGetArrayPointer(y);
+  double* weight = N_VGetArrayPointer(ewt);
+  for (std::size_t i = 0; i < context.size; ++i) {
+    const double scale =
+        context.relativeTolerances[i] * std::abs(w[i]) + context.absoluteTolerances[i];
+    if (!(scale > 0.0) || !std::isfinite(scale)) return -1;
+    weight[i] = 1.0 / scale;
+  }
+  return 0;
+}
+
 void errorHandler(int errorCode, const char*, const char* function, char* message, void* userData) {
   auto& context = *static_cast<CallbackContext*>(userData);
   std::string text = std::string(function ? function : "IDA") + ": " + (message ? message : "");

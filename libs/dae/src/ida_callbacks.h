@@ -27,6 +27,8 @@ struct CallbackContext {
   std::vector<std::string> idaWarnings;    ///< warnings reported by IDA (at most kMaxWarnings)
   std::string callbackFailure;             ///< first failure inside a user callback
   double callbackFailureTime = 0.0;        ///< time of callbackFailure [s]
+  std::vector<double> relativeTolerances;  ///< per unknown rtol, for errorWeightCallback
+  std::vector<double> absoluteTolerances;  ///< per unknown atol, for errorWeightCallback
 
   /// Remembers the first callback failure (later ones are consequences).
   void recordFailure(double t, std::string what);
@@ -41,6 +43,10 @@ int jacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
 
 /// IDARootFn: g(t, w, w').
 int rootCallback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* userData);
+
+/// IDAEwtFn: ewt_i = 1 / (rtol_i |w_i| + atol_i) from the context's per-unknown tolerances;
+/// returns -1 where a weight is not positive and finite (a non-finite w).
+int errorWeightCallback(N_Vector y, N_Vector ewt, void* userData);
 
 /// IDAErrHandlerFn: keeps IDA's messages for SolverError instead of printing them.
 void errorHandler(int errorCode, const char* module, const char* function, char* message,

@@ -67,9 +67,15 @@ void IdaSession::configure() {
                           " entries, the system has " + std::to_string(n_) + " unknowns",
                       t0);
   }
+  const std::vector<UnknownTolerance> own = system_.unknownTolerances();
+  if (!own.empty() && own.size() != n_) {
+    throw SolverError("unknownTolerances() has " + std::to_string(own.size()) +
+                          " entries, the system has " + std::to_string(n_) + " unknowns",
+                      t0);
+  }
   const bool allControlled =
       std::find(controlled.begin(), controlled.end(), false) == controlled.end();
-  if (options_.absoluteTolerancePerUnknown.empty() && allControlled) {
+  if (options_.absoluteTolerancePerUnknown.empty() && allControlled && own.empty()) {
     check(IDASStolerances(ida, options_.relativeTolerance, options_.absoluteTolerance),
           "IDASStolerances", t0);
   } else {
@@ -81,7 +87,14 @@ void IdaSession::configure() {
                             std::to_string(n_) + " unknowns",
                         t0);
     }
+    std::vector<double> rtol(n_, options_.relativeTolerance);
+    bool ownRelative = false;
     for (std::size_t i = 0; i < n_; ++i) {
+      if (!own.empty() && own[i].absolute > 0.0) atol[i] = own[i].absolute;
+      if (!own.empty() && own[i].relative > 0.0) {
+        rtol[i] = own[i].relative;
+        ownRelative = true;
+      }
       if (!(atol[i] > 0.0) || !std::isfinite(atol[i])) {
         throw SolverError("SolverOptions.absoluteTolerancePerUnknown for '" +
                               system_.unknownName(i) + "' = " + formatNumber(atol[i]) +
@@ -91,11 +104,18 @@ void IdaSession::configure() {
       // an untested unknown gets a weight of about zero in every norm IDA takes
       if (!controlled.empty() && !controlled[i]) atol[i] = kUntestedTolerance;
     }
-    // IDA copies the tolerance vector, a scratch vector is enough
-    const VectorHandle tolerances(created(N_VClone(y_.get()), "the tolerance vector", t0));
-    std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(tolerances.get()));
-    check(IDASVtolerances(ida, options_.relativeTolerance, tolerances.get()), "IDASVtolerances",
-          t0);
+    if (ownRelative) {
+      // IDA takes one rtol: a state's own one needs the error weights from a function
+      callbacks_.relativeTolerances = std::move(rtol);
+      callbacks_.absoluteTolerances = std::move(atol);
+      check(IDAWFtolerances(ida, errorWeightCallback), "IDAWFtolerances", t0);
+    } else {
+      // IDA copies the tolerance vector, a scratch vector is enough
+      const VectorHandle tolerances(created(N_VClone(y_.get()), "the tolerance vector", t0));
+      std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(tolerances.get()));
+      check(IDASVtolerances(ida, options_.relativeTolerance, tolerances.get()), "IDASVtolerances",
+            t0);
+    }
   }
   check(IDASetId(ida, id_.get()), "IDASetId", t0);
   check(IDASetSuppressAlg(ida, options_.suppressAlgebraicErrorTest ? SUNTRUE : SUNFALSE),

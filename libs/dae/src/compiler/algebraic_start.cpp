@@ -114,22 +114,36 @@ bool solveAlgebraicStart(const DaeSystem& system, double t, std::size_t states, 
       if (slope[i] != 0.0 && std::isfinite(slope[i])) rate[i] -= r[i] / slope[i];
     }
   }
-  // algebraic rates: f_y y' = -(f_x x' + f_t), the right side by central differences in time
+  // algebraic rates: f_y y' = -(f_x x' + f_t), the right side by central differences in time;
+  // by a forward one where a mode's branch ends within the step behind (the right limit at an
+  // event), else left at 0
   if (m > 0) {
     const double step = 1e-6 * (1.0 + std::abs(t));
-    std::vector<double> ahead(trial), behind(trial), rAhead(n), rBehind(n);
+    std::vector<double> ahead(trial), behind(trial), rAhead(n), rBehind(n), rHere(n);
     for (std::size_t i = 0; i < states; ++i) {
       ahead[i] += step * rate[i];
       behind[i] -= step * rate[i];
     }
     system.residual(t + step, ahead, rate, rAhead);
     system.residual(t - step, behind, rate, rBehind);
-    algebraicBlock(system, t, states, trial, rate, values, a);
-    b.assign(m, 0.0);
-    for (std::size_t i = 0; i < m; ++i)
-      b[i] = -(rAhead[states + i] - rBehind[states + i]) / (2 * step);
-    if (solveDense(a, b, m)) {
-      for (std::size_t i = 0; i < m; ++i) rate[states + i] = b[i];
+    const auto finite = [&](const std::vector<double>& v) {
+      return std::all_of(v.begin() + static_cast<long>(states), v.end(),
+                         [](double x) { return std::isfinite(x); });
+    };
+    double span = 2 * step;
+    if (!finite(rBehind)) {
+      system.residual(t, trial, rate, rHere);
+      rBehind = rHere;
+      span = step;
+    }
+    if (finite(rAhead) && finite(rBehind)) {
+      algebraicBlock(system, t, states, trial, rate, values, a);
+      b.assign(m, 0.0);
+      for (std::size_t i = 0; i < m; ++i) b[i] = -(rAhead[states + i] - rBehind[states + i]) / span;
+      if (solveDense(a, b, m) &&
+          std::all_of(b.begin(), b.end(), [](double x) { return std::isfinite(x); })) {
+        for (std::size_t i = 0; i < m; ++i) rate[states + i] = b[i];
+      }
     }
   }
   std::copy(trial.begin(), trial.end(), w.begin());

@@ -15,6 +15,7 @@
 #include "bondsim/dae/compiled_model.h"
 #include "compile_steps.h"
 #include "compiled_data.h"
+#include "error_control.h"
 #include "flattener.h"
 #include "output_partition.h"
 #include "trivial_elimination.h"
@@ -129,6 +130,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     d.unknownNames.push_back(u.name);
     d.unknownComponents.push_back(u.component);
     d.initial.push_back(u.initial);  // a state's start value, an algebraic unknown's guess
+    d.tolerances.push_back({u.relativeTolerance, u.absoluteTolerance});
     if (u.differential) ++d.states;
   }
   d.errorControlled.assign(d.unknownNames.size(), true);
@@ -152,10 +154,10 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   d.n = d.unknownNames.size();
-  // an algebraic unknown given explicitly by a law with a kink or an unbounded slope (abs,
-  // sqrt, a mode switched by the unknowns) leaves IDA's local error test: its accuracy is its
-  // arguments', and at a root its own derivatives are unbounded (an orifice flow Cv sqrt|dp| as the
-  // flow reverses)
+  // an algebraic unknown whose value has a kink or an unbounded slope in time (abs, sqrt, a mode
+  // switched by the unknowns, and every alias of one) leaves IDA's local error test: its accuracy
+  // is its arguments', and at a root its own derivatives are unbounded (an orifice flow
+  // Cv sqrt|dp| as the flow reverses)
   std::set<std::string> switchedSlots;
   for (const auto& ev : lowering.events()) {
     bool readsUnknowns = false;
@@ -164,14 +166,12 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
     if (readsUnknowns) switchedSlots.insert(ev.value);
   }
+  // IDA's polynomial does not follow an untested unknown: outputs read it through its row
+  const compiler::UntestedAlgebraics untested =
+      compiler::untestedAlgebraics(residuals, d.states, d.unknownNames, switchedSlots);
+  const expr::Substitution& untestedValues = untested.values;
   for (std::size_t i = d.states; i < d.n; ++i) {
-    const Expr& r = residuals[i];
-    if (r.op() != expr::Op::Sub || !r.arg(0).isVariable()) continue;
-    const auto unknown = std::find(d.unknownNames.begin() + static_cast<long>(d.states),
-                                   d.unknownNames.end(), r.arg(0).name());
-    if (unknown == d.unknownNames.end() || expr::dependsOn(r.arg(1), *unknown)) continue;
-    if (compiler::hasKinks(r.arg(1), switchedSlots))
-      d.errorControlled[static_cast<std::size_t>(unknown - d.unknownNames.begin())] = false;
+    if (untested.marked[i]) d.errorControlled[i] = false;
   }
   compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model,
                            keptOrigins);
@@ -274,10 +274,12 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   const auto heldValue = [&](const Expr& e) {
-    const Expr lowered =
+    Expr lowered =
         part.explicitLowered.empty()
             ? reduce(lowering.lower(e))
             : expr::simplify(expr::substitute(reduce(lowering.lower(e)), part.explicitLowered));
+    if (!untestedValues.empty())
+      lowered = expr::simplify(expr::substitute(lowered, untestedValues));
     return unheld.empty() ? lowered : expr::simplify(expr::substitute(lowered, unheld));
   };
   std::vector<Expr> channelValues, outputValues;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bondsim/dae/compiled_model.h"
+#include "bondsim/dae/dae_system.h"
 #include "event_lowering.h"
 
 namespace bondsim::dae::compiler {
@@ -36,6 +37,7 @@ struct CompiledData {
   std::vector<std::string> equationNames;      ///< per equation, "Component: what"
   std::vector<double> initial;                 ///< start values / guesses of w
   std::vector<bool> errorControlled;           ///< per unknown: in IDA's error test
+  std::vector<UnknownTolerance> tolerances;    ///< per unknown: its own (0: the run's)
   std::size_t timeSlot = 0;                    ///< slot of t
   std::size_t cjSlot = 0;                      ///< slot of cj
   std::size_t discreteBase = 0;                ///< first discrete slot

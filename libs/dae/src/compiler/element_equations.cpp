@@ -5,6 +5,10 @@
 #include <bondsim/expr/substitute.h>
 #include <bondsim/expr/tree_eval.h>
 
+#include <cmath>
+
+#include "../number_format.h"
+
 namespace bondsim::dae::compiler {
 
 using bondgraph::ElementKind;
@@ -63,6 +67,15 @@ class ElementBuilder {
       fail(el_.origin, "property '" + property + "' must be constant");
     return expr::evaluateTree(e, expr::SlotMap(), {});
   }
+  // a state's own tolerance (rtol, atol): a positive constant, or 0 for the run's
+  double tolerance(const std::string& property) const {
+    if (text(property) == nullptr) return 0.0;
+    const double value = constant(property, 0.0);
+    if (!(value > 0.0) || !std::isfinite(value))
+      fail(el_.origin, "property '" + property + "' is " + detail::formatNumber(value) +
+                           ": a tolerance must be positive and finite");
+    return value;
+  }
   void equation(const Expr& residual, const std::string& what) {
     sys_.addEquation(residual, el_.path, what, false, el_.origin);
   }
@@ -71,6 +84,9 @@ class ElementBuilder {
     const std::string name = el_.path + "." + local;
     if (!sys_.unknownIndex.count(name)) sys_.addUnknown(name, el_.path);
     sys_.makeState(name, initial);
+    FlatUnknown& unknown = sys_.unknowns.at(sys_.unknownIndex.at(name));
+    unknown.relativeTolerance = tolerance("rtol");
+    unknown.absoluteTolerance = tolerance("atol");
     sys_.names.insert_or_assign(name, var(name));
     const Expr rate = sys_.addUnknown("d(" + name + ")/dt", el_.path);
     sys_.addEquation(var(derivativeName(name)) - rate, el_.path, "rate of " + local, true,

@@ -16,12 +16,14 @@ namespace bondsim::dae::compiler {
 
 /// One scalar unknown of the flat system.
 struct FlatUnknown {
-  std::string name;             ///< hierarchical, e.g. "Chassis.C1.q"
-  std::string component;        ///< owning component path
-  bool differential = false;    ///< a state x (its derivative appears)
-  double initial = 0.0;         ///< start value (guess for algebraic unknowns)
-  bool guessed = false;         ///< algebraic, with a start guess from a *_start property
-  bool errorControlled = true;  ///< false: an integrator with error-control="off"
+  std::string name;                ///< hierarchical, e.g. "Chassis.C1.q"
+  std::string component;           ///< owning component path
+  bool differential = false;       ///< a state x (its derivative appears)
+  double initial = 0.0;            ///< start value (guess for algebraic unknowns)
+  bool guessed = false;            ///< algebraic, with a start guess from a *_start property
+  bool errorControlled = true;     ///< false: an integrator with error-control="off"
+  double relativeTolerance = 0.0;  ///< a state's own rtol (property `rtol`); 0: the run's
+  double absoluteTolerance = 0.0;  ///< a state's own atol (property `atol`); 0: the run's
 };
 
 /// One scalar equation residual = 0.

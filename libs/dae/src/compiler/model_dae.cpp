@@ -51,6 +51,14 @@ std::vector<bool> ModelDae::errorControlMask() const {
   return model_.data().errorControlled;
 }
 
+std::vector<UnknownTolerance> ModelDae::unknownTolerances() const {
+  const auto& own = model_.data().tolerances;
+  const bool any = std::any_of(own.begin(), own.end(), [](const UnknownTolerance& u) {
+    return u.relative > 0.0 || u.absolute > 0.0;
+  });
+  return any ? own : std::vector<UnknownTolerance>{};
+}
+
 std::size_t ModelDae::quadratureCount() const {
   return model_.data().quadratureNames.size();
 }
@@ -242,30 +250,46 @@ void ModelDae::residual(double t, std::span<const double> w, std::span<const dou
                         std::span<double> r) const {
   load(t, w, wdot);
   run(model_.data().residual, Tape::kResidual, r);
-  if (!allFinite(r)) withCurrentModes([&] { run(model_.data().residual, Tape::kResidual, r); });
+  if (!allFinite(r))
+    withCurrentModes([&] {
+      run(model_.data().residual, Tape::kResidual, r);
+      return allFinite(r);
+    });
 }
 
-void ModelDae::withCurrentModes(const std::function<void()>& evaluate) const {
+void ModelDae::withCurrentModes(const std::function<bool()>& evaluate) const {
   // a step past a root still holds the old mode, whose branch may be out of its domain there
-  // (sqrt of a negative): evaluate with the modes the values have now; the root restarts later
+  // (sqrt of a negative): evaluate with the modes the values have now; the root restarts later.
+  // First only the modes clearly past their boundary; if that is not enough, also those within
+  // the boundary's tolerance on its other side (a root located a little early or late)
   const auto& d = model_.data();
   const std::span<double> args(scratch_.data(), d.arguments.outputCount());
   run(d.arguments, Tape::kArguments, args);
   std::vector<std::pair<std::size_t, double>> held;
-  for (const auto& ev : d.events) {
-    if (!compiler::isSwitchKind(ev.kind)) continue;
-    const double a = args[ev.argument];
-    const double b = args[ev.argument + 1];
-    const double g = ev.kind == EventKind::Sign ? a : a - b;
-    if (std::abs(g) <= std::max(slots_[ev.band], compiler::boundaryTolerance(a, b))) continue;
-    const double mode = compiler::switchMode(ev.kind, g);
-    if (mode == slots_[ev.value]) continue;
-    held.emplace_back(ev.value, slots_[ev.value]);
-    slots_[ev.value] = mode;
+  const auto restore = [&] {
+    for (auto it = held.rbegin(); it != held.rend(); ++it) slots_[it->first] = it->second;
+    held.clear();
+  };
+  for (const bool nearBoundary : {false, true}) {
+    for (const auto& ev : d.events) {
+      if (!compiler::isSwitchKind(ev.kind)) continue;
+      const double a = args[ev.argument];
+      const double b = args[ev.argument + 1];
+      const double g = ev.kind == EventKind::Sign ? a : a - b;
+      const double tolerance = nearBoundary
+                                   ? slots_[ev.band]
+                                   : std::max(slots_[ev.band], compiler::boundaryTolerance(a, b));
+      if (std::abs(g) <= tolerance || g == 0.0) continue;
+      const double mode = compiler::switchMode(ev.kind, g);
+      if (mode == slots_[ev.value]) continue;
+      held.emplace_back(ev.value, slots_[ev.value]);
+      slots_[ev.value] = mode;
+    }
+    if (held.empty()) continue;
+    const bool finite = evaluate();
+    restore();
+    if (finite) return;
   }
-  if (held.empty()) return;
-  evaluate();
-  for (const auto& [slot, value] : held) slots_[slot] = value;
 }
 
 const SparsePattern& ModelDae::jacobianPattern() const {
@@ -278,7 +302,10 @@ void ModelDae::jacobian(double t, std::span<const double> w, std::span<const dou
   slots_[model_.data().cjSlot] = cj;
   run(model_.data().jacobian, Tape::kJacobian, values);
   if (!allFinite(values))
-    withCurrentModes([&] { run(model_.data().jacobian, Tape::kJacobian, values); });
+    withCurrentModes([&] {
+      run(model_.data().jacobian, Tape::kJacobian, values);
+      return allFinite(values);
+    });
   // an unbounded slope where the residual is finite (sqrt at 0: 1/(2 sqrt 0), or 0 * inf):
   // the iteration matrix only steers Newton, so such an entry is left out (0)
   if (!allFinite(values)) {

@@ -16,6 +16,12 @@ enum class RootResponse {
   kStop,          ///< end the run at the root time
 };
 
+/// One unknown's own error tolerances; 0 in a field means the run's (SolverOptions).
+struct UnknownTolerance {
+  double relative = 0.0;  ///< rtol, dimensionless
+  double absolute = 0.0;  ///< atol, in the unknown's units
+};
+
 /// A DAE in fully implicit form F(t, w, w') = 0 with N unknowns w and N equations.
 ///
 /// The intended shape is semi-explicit, x' = z and f(x, z, y, t) = 0: the differential unknowns x
@@ -37,6 +43,11 @@ class DaeSystem {
   /// Per unknown: false to leave it out of IDA's error and convergence tests (an output-only
   /// state with a jumping rate); empty (the default) means all are tested.
   virtual std::vector<bool> errorControlMask() const { return {}; }
+
+  /// Per unknown: its own relative and absolute tolerance, where a model asks for a state
+  /// integrated more tightly than the run's (0 in a field: the run's); empty (the default) means
+  /// the run's for all.
+  virtual std::vector<UnknownTolerance> unknownTolerances() const { return {}; }
 
   /// Number of quadratures q, integrals q' = g(t, w, w') that nothing in F uses (0: none).
   virtual std::size_t quadratureCount() const { return 0; }

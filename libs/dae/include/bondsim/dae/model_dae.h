@@ -32,6 +32,7 @@ class ModelDae : public DaeSystem {
   std::vector<bool> differentialMask() const override;
   /// Output-only states whose rate jumps are not error-controlled.
   std::vector<bool> errorControlMask() const override;
+  std::vector<UnknownTolerance> unknownTolerances() const override;
   /// Integrators with error-control off that nothing else uses.
   std::size_t quadratureCount() const override;
   /// Their start values.
@@ -113,7 +114,7 @@ class ModelDae : public DaeSystem {
   bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start,
                    const std::vector<bool>& fired) const;
   std::string describeEvent(std::size_t k) const;
-  void withCurrentModes(const std::function<void()>& evaluate) const;
+  void withCurrentModes(const std::function<bool()>& evaluate) const;
 
   const CompiledModel& model_;
   mutable std::vector<double> slots_;
