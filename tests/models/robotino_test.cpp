@@ -112,23 +112,23 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   std::printf("robotino: max |Xc - Xref| %.3g m, |Yc - Yref| %.3g m, |phi - phiref| %.3g rad\n", dx,
               dy, dphi);
   std::printf("robotino: max |phi - exact tangent angle| %.3g rad\n", dtangent);
-  // measured 8.72e-7 rad: the two headings and the chassis' rotational momentum carry their own
-  // tolerances (rtol = atol = 1e-9 in a run at 1e-6); with the run's, 2.02e-6
+  // measured 9.18e-7 rad: the two headings and the chassis' rotational momentum carry their own
+  // tolerances (rtol = atol = 1e-9, 1e-8 in a run at 1e-6); with the run's, 2.02e-6
   EXPECT_LE(dtangent, 1e-6);
   EXPECT_LE(dx, 2e-5);
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
   // the aim, reached with the paper's roller switch once its output-only part left the solve
-  // (measured 1.47e-6 m, 1.84e-6 m, 7.90e-7 rad)
+  // (measured 1.42e-6 m, 1.81e-6 m, 8.26e-7 rad)
   EXPECT_LE(dx, 2.5e-6);
   EXPECT_LE(dy, 2.5e-6);
   EXPECT_LE(dphi, 1e-6);
-  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 50 and 193, of
-  // 3104 steps; the tight heading tolerances cost most of them: 2 and 60 of 2786 without)
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 28 and 217, of
+  // 2929 steps; the tight heading tolerances cost most of them: 2 and 60 of 2786 without)
   const auto& stats = trace.result.run.statistics;
   std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
               stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
-  EXPECT_LE(stats.errorTestFailures, 80);
+  EXPECT_LE(stats.errorTestFailures, 60);
   EXPECT_LE(stats.nonlinearConvergenceFailures, 400);
   for (const char* name : {"omega1", "omega2", "omega3", "theta1", "theta2", "theta3"})
     EXPECT_TRUE(std::isfinite(trace.outputs.back()[column(model, name)])) << name;
