@@ -57,6 +57,7 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"event_functions\": " << info.eventFunctions << ",\n"
       << "  \"explicit_equations\": " << info.explicitEquations << ",\n"
       << "  \"uncontrolled_states\": " << info.uncontrolledStates << ",\n"
+      << "  \"untested_algebraics\": " << info.untestedAlgebraics << ",\n"
       << "  \"quadratures\": " << info.quadratures << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
@@ -93,6 +94,8 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "output-only: " << info.explicitEquations << " explicit algebraic equations, "
       << info.uncontrolledStates << " integrators with error-control off (" << info.quadratures
       << " of them quadratures)\n"
+      << "error test: " << info.untestedAlgebraics
+      << " algebraic unknowns with kinks left out (abs, sqrt, modes; see modelling-semantics)\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";

@@ -305,7 +305,10 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.explicitEquations = part.explicitCount;
   info.quadratures = d.quadratureNames.size();
   info.uncontrolledStates = info.quadratures;
-  for (bool controlled : d.errorControlled) info.uncontrolledStates += controlled ? 0 : 1;
+  for (std::size_t i = 0; i < d.n; ++i) {
+    if (d.errorControlled[i]) continue;
+    ++(i < d.states ? info.uncontrolledStates : info.untestedAlgebraics);
+  }
   info.sizeReport = std::to_string(d.states) + " differential + " + std::to_string(d.n - d.states) +
                     " algebraic equations";
   info.flatSizeReport = std::to_string(states) + " differential + " +
