@@ -100,7 +100,7 @@ const Malformed kCases[] = {
     {"malformed_unknown_port.bgm", 6, "<bond from=\"U.q\" to=\"C1.p\">",
      "component 'U' has no port 'q' (its ports: p)"},
     {"malformed_unknown_property.bgm", 6, "<property name=\"m\">",
-     "a 'C' has no property 'm' (it has 'e', 'q0', 'e_start', 'f_start')"},
+     "a 'C' has no property 'm' (it has 'e', 'q0', 'rtol', 'atol', 'e_start', 'f_start')"},
     {"malformed_version.bgm", 2, "<bondgraph name=\"future\">",
      "unsupported version '2' (expected '1')"},
     {"malformed_word_both.bgm", 4, "<component name=\"W\">",
