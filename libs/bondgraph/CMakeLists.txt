@@ -9,6 +9,7 @@ bondsim_add_library(bondgraph
     src/number_text.cpp
     src/xml_source.cpp
     src/xml_writer.cpp
+    src/name_index.cpp
     src/port_reader.cpp
     src/component_reader.cpp
     src/document_reader.cpp

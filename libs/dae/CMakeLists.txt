@@ -6,6 +6,7 @@ bondsim_add_library(dae
     src/solver_options.cpp
     src/solver_error.cpp
     src/number_format.cpp
+    src/ida_failure_report.cpp
     src/ida_diagnostics.cpp
     src/ida_callbacks.cpp
     src/ida_session.cpp
@@ -27,12 +28,14 @@ bondsim_add_library(dae
     src/compiler/structural_analysis.cpp
     src/compiler/trivial_elimination.cpp
     src/compiler/output_partition.cpp
+    src/compiler/quadrature_selection.cpp
     src/compiler/compile_steps.cpp
     src/compiler/compile_model.cpp
     src/compiler/compiled_model.cpp
     src/compiler/algebraic_start.cpp
     src/compiler/model_dae.cpp
     src/compiler/simulation.cpp
+    src/compiler/nonfinite_check.cpp
   PUBLIC_DEPS
     bondsim::bondgraph
   PRIVATE_DEPS

@@ -1,6 +1,6 @@
 # app-level tests: the programs' command lines and main windows
 bondsim_add_gtest(cli_options_test
-  SOURCES cli_options_test.cpp csv_writer_test.cpp
+  SOURCES cli_options_test.cpp csv_writer_test.cpp run_options_test.cpp
   LIBS bondsim_cli_app bondsim_test_support
   LABELS unit)
 target_compile_definitions(cli_options_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
@@ -39,6 +39,13 @@ bondsim_add_gtest(cli_hybrid_test
   LABELS e2e)
 target_compile_definitions(cli_hybrid_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_hybrid_test bondsim-cli)
+
+bondsim_add_gtest(cli_nonfinite_test
+  SOURCES cli_nonfinite_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_nonfinite_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_nonfinite_test bondsim-cli)
 
 bondsim_add_gtest(cli_connect_test
   SOURCES cli_connect_test.cpp

@@ -13,5 +13,8 @@ bondsim_add_gtest(bondgraph_io_test
     locale_test.cpp
     atomic_save_test.cpp
     library_test.cpp
+    name_index_test.cpp
   LIBS bondsim::bondgraph bondsim_test_support
   LABELS unit)
+# the reader's name index is a detail of the library, tested on its own
+target_include_directories(bondgraph_io_test PRIVATE ${PROJECT_SOURCE_DIR}/libs/bondgraph/src)

@@ -27,5 +27,8 @@ bondsim_add_gtest(dae_compiler_tests
     compiler_error_test.cpp
     compiler_signal_test.cpp
     compiler_partition_test.cpp
+    compiler_scaling_test.cpp
   LIBS bondsim::dae bondsim::expr bondsim::bondgraph
   LABELS unit)
+# the scaling test drives the output partition, a detail of the compiler, directly
+target_include_directories(dae_compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)

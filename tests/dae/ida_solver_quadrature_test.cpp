@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "bondsim/dae/ida_solver.h"
+#include "bondsim/dae/solver_error.h"
 #include "quadrature_rule.h"
 #include "test_systems.h"
 
@@ -105,6 +107,84 @@ TEST(QuadratureRule, ResolvesAJumpInsideThePanel) {
   EXPECT_EQ(rule.integrate(step, 1.0, 2.0, q), 4);
   EXPECT_NEAR(q[0], 2.4 + 2.0, 2.0 * std::ldexp(1.0, -20));
   EXPECT_NEAR(q[1], 2.0, 1e-12);
+}
+
+// the message of the SolverError that running f throws ("" when none)
+template <typename F>
+std::string solverError(F&& f) {
+  try {
+    f();
+  } catch (const SolverError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(QuadratureRule, ANanRateStopsAtOnceNamingTheQuadratureAndTheTime) {
+  // a NaN never meets a tolerance: without the check each interval would bisect to depth 20
+  long calls = 0;
+  detail::QuadratureRule rule(
+      2, 1e-8, 1e-10, [](std::size_t i) { return std::string(i == 0 ? "Work.y" : "Heat.y"); });
+  std::vector<double> q{0.0, 0.0};
+  const std::string message = solverError([&] {
+    rule.integrate(
+        [&](double t, std::span<double> out) {
+          ++calls;
+          out[0] = 1.0;
+          out[1] = t >= 0.5 ? std::nan("") : 1.0;
+        },
+        0.0, 1.0, q);
+  });
+  EXPECT_EQ(message, "the rate of quadrature 'Heat.y' is nan at t = 0.5 s");
+  EXPECT_EQ(calls, 2);  // t = 0, then the midpoint
+}
+
+TEST(QuadratureRule, ARateThatNeverConvergesSpendsThePerIntervalBudget) {
+  // white noise: no bisection ever agrees with its halves
+  detail::QuadratureBudget budget;
+  budget.perInterval = 500;
+  detail::QuadratureRule rule(
+      1, 1e-12, 1e-14, [](std::size_t) { return std::string("Noise.y"); }, budget);
+  long calls = 0;
+  std::vector<double> q{0.0};
+  const std::string message = solverError([&] {
+    rule.integrate(
+        [&](double t, std::span<double> out) {
+          ++calls;
+          out[0] = std::sin(1e9 * t) * 1e3;
+        },
+        0.0, 1.0, q);
+  });
+  EXPECT_EQ(message,
+            "quadrature 'Noise.y' did not converge within 500 rate evaluations over the step "
+            "from t = 0 to 1 s");
+  EXPECT_EQ(calls, 500);
+}
+
+TEST(QuadratureRule, ManyCostlyIntervalsSpendTheOverallBudget) {
+  // each interval holds a jump (about 80 evaluations): 20 of them pass a total of 1000
+  detail::QuadratureBudget budget;
+  budget.total = 1000;
+  detail::QuadratureRule rule(
+      1, 1e-8, 1e-10, [](std::size_t) { return std::string("Steps.y"); }, budget);
+  long calls = 0;
+  const detail::QuadratureRule::Rates jumps = [&](double t, std::span<double> out) {
+    ++calls;
+    out[0] = std::fmod(t, 1.0) < 0.3 ? 0.0 : 1.0;
+  };
+  std::vector<double> q{0.0};
+  int intervals = 0;
+  const std::string message = solverError([&] {
+    for (; intervals < 100; ++intervals) {
+      rule.integrate(jumps, intervals, intervals + 1.0, q);
+    }
+  });
+  EXPECT_EQ(calls, 1000);
+  EXPECT_GT(intervals, 5);
+  EXPECT_LT(intervals, 100);
+  EXPECT_EQ(message, "the quadratures used up their budget of 1000 rate evaluations by t = " +
+                         std::to_string(intervals) +
+                         " s; the last to miss its tolerance was 'Steps.y'");
 }
 
 }  // namespace

@@ -76,6 +76,19 @@ const Case kCases[] = {
     {"Robots/malformed_resolution.xml", nullptr, 3, "<cylinder>", "integer from 3 to 4096"},
     {"Robots/malformed_german_decimal.xml", nullptr, 3, "<probe>",
      "expected three numbers 'x y z', got '0,5 0 0'"},
+    // a bad body id is blamed on the body, not on the render that refers to it
+    {"Robots/malformed_bad_body_id.xml", nullptr, 3, "<cuboid>",
+     "attribute 'id': expected a positive integer id, got '2.5'"},
+    // tessellation limits (docs/formats/scene.md, Limits on tessellation)
+    {"Robots/malformed_sphere_resolution.xml", nullptr, 3, "<sphere>",
+     "16777216 triangles (resolution 4096) are over the limit of 1000000 for one primitive"},
+    {"Robots/malformed_long_profile.xml", nullptr, 3, "<revolution>",
+     "1199600 triangles (resolution 200, 3000 profile points) are over the limit of 1000000 for "
+     "one primitive"},
+    {"Robots/malformed_triangle_budget.xml", nullptr, 12, "<render>",
+     "with it the scene draws 5000000 triangles, over the budget of 4000000 for one scene"},
+    {"Robots/malformed_assembly_doubling.xml", nullptr, 22, "<assembly>",
+     "its bodies make more than the budget of 4000000 triangles for one scene"},
 };
 
 // readable test output instead of the bytes of the struct

@@ -41,6 +41,8 @@ std::string usageText() {
          "  --suppress-alg         no error test on algebraic unknowns (index-2 models)\n"
          "  --no-eliminate         keep trivial equations (alias removal off)\n"
          "  --event-rows           also a row just before and one just after each event\n"
+         "  --allow-nonfinite      run on through NaN and inf in states and rows (by default\n"
+         "                         the run stops there, naming the value and the time)\n"
          "  --out FILE.csv         time, display channels and named outputs, one row per output\n"
          "  --plot FILE.png        x-t plot of the display channels (or the outputs)\n"
          "  --plot-xy X:Y[,X:Y]    plot Y against X instead (names of channels or outputs),\n"

@@ -5,6 +5,7 @@
 
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/coupling/viewer_coupling.h"
+#include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/dae/solver_error.h"
 #include "bondsim/files/output_path.h"
@@ -31,6 +32,7 @@ dae::SolverOptions solverOptions(const bondgraph::Model& model, const RunOptions
   if (o.absTol) s.absoluteTolerance = *o.absTol;
   s.suppressAlgebraicErrorTest = s.suppressAlgebraicErrorTest || o.suppressAlgebraic;
   s.eventRows = o.eventRows;
+  s.allowNonfinite = o.allowNonfinite;
   s.jacobian = o.denseJacobian ? dae::JacobianMode::kDenseDifferenceQuotient
                                : dae::JacobianMode::kAnalyticSparseKlu;
   return s;
@@ -143,6 +145,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     return 0;
   } catch (const ipc::BindingRefused& e) {
     err << "bondsim-cli: the viewer refused the model: " << e.what() << "\n";
+  } catch (const dae::NonfiniteValueError& e) {
+    err << "bondsim-cli: the run stopped: " << e.what() << " (--allow-nonfinite runs on)\n";
   } catch (const dae::SolverError& e) {
     err << "bondsim-cli: solver failed: " << e.what() << "\n";
   } catch (const std::exception& e) {

@@ -5,15 +5,16 @@
 #include <cmath>
 #include <sstream>
 
+#include "bondsim/ipc/channel_name.h"
 #include "csv_writer.h"
 
 namespace bondsim::cli {
 
 namespace {
 
-// channel names are short words of letters, digits, '-' and '_'
+// channel names are words of letters, digits, '-' and '_' (at most ipc::kMaxChannelNameLength)
 bool isChannelWord(const std::string& word) {
-  if (word.empty() || word.size() > 64) return false;
+  if (word.empty()) return false;
   for (char c : word) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') return false;
   }
@@ -82,6 +83,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       out.suppressAlgebraic = true;
     } else if (run && a == "--event-rows") {
       out.eventRows = true;
+    } else if (run && a == "--allow-nonfinite") {
+      out.allowNonfinite = true;
     } else if (run && a == "--out") {
       err = value(out.csv);
     } else if (run && a == "--plot") {
@@ -96,7 +99,14 @@ std::optional<std::string> parseRunOptions(const std::string& command,
     } else if (run && a == "--connect") {
       out.connect = true;
       // an optional channel name: a plain word that is not the model file
-      if (i + 1 < args.size() && isChannelWord(args[i + 1])) out.channel = args[++i];
+      if (i + 1 < args.size() && isChannelWord(args[i + 1])) {
+        out.channel = args[++i];
+        if (out.channel.size() > ipc::kMaxChannelNameLength) {
+          return "--connect: the channel name '" + out.channel + "' has " +
+                 std::to_string(out.channel.size()) + " characters, more than the " +
+                 std::to_string(ipc::kMaxChannelNameLength) + " allowed";
+        }
+      }
     } else if (run && a == "--fps") {
       std::optional<double> fps;
       if ((err = number(fps, true))) return err;

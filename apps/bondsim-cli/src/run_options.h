@@ -20,6 +20,7 @@ struct RunOptions {
   bool denseJacobian = false;               ///< --jacobian dq-dense
   bool suppressAlgebraic = false;           ///< --suppress-alg: no error test on algebraic unknowns
   bool eventRows = false;                   ///< --event-rows: a row before and after each event
+  bool allowNonfinite = false;              ///< --allow-nonfinite: run on through NaN and inf
   bool eliminate = true;                    ///< --no-eliminate turns trivial-equation removal off
   std::string csv;                          ///< --out FILE
   std::string plot;                         ///< --plot FILE

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bondsim/coupling/frame_grid.h"
+#include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/solver_error.h"
 #include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/link_error.h"
@@ -98,6 +99,8 @@ void SimulationWorker::run() {
                                         }
                                         return push(row);
                                       });
+  } catch (const dae::NonfiniteValueError& e) {
+    error_ = std::string("the run stopped: ") + e.what();
   } catch (const dae::SolverError& e) {
     char t[64];
     std::snprintf(t, sizeof t, "%.6g", e.time());

@@ -1,6 +1,8 @@
 #include "document_check.h"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 
 #include "bondsim/bondgraph/connection_rules.h"
 #include "bondsim/bondgraph/end_point_text.h"
@@ -40,7 +42,10 @@ std::string listNames(const std::vector<PortSpec>& ports) {
 class Checker {
  public:
   Checker(const Document& document, const std::string& file, const PortResolver& resolve)
-      : document_(document), file_(file), resolve_(resolve) {}
+      : document_(document), file_(file), resolve_(resolve) {
+    // the first component of each name, as Document::component finds it
+    for (const Component& c : document.components) components_.try_emplace(c.name, &c);
+  }
 
   void check(const Connection& c, bool isBond) const {
     const std::string label = connectionLabel(c, isBond);
@@ -87,7 +92,8 @@ class Checker {
       out.spec = reversed(it->port.spec);
       out.documentPort = true;
     } else {
-      const Component* component = document_.component(end.component);
+      const auto found = components_.find(end.component);
+      const Component* component = found == components_.end() ? nullptr : found->second;
       if (component == nullptr) fail("no component named '" + end.component + "' in this document");
       const std::optional<std::vector<PortSpec>> ports = resolve_(*component);
       if (!ports) return std::nullopt;
@@ -115,6 +121,7 @@ class Checker {
   const Document& document_;
   const std::string& file_;
   const PortResolver& resolve_;
+  std::unordered_map<std::string_view, const Component*> components_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "bondsim/bondgraph/end_point_text.h"
 #include "document_check.h"
 #include "element_readers.h"
+#include "name_index.h"
 
 namespace bondsim::bondgraph::detail {
 
@@ -108,11 +109,12 @@ Document readDocument(const XmlSource& source, pugi::xml_node node, const PortOw
   for (const DocumentPort& p : document.ports) plain.push_back(p.port);
   checkUniquePorts(source, ports, plain);
   if (owner.ports != nullptr) checkMirror(source, owner, document, ports);
+  NameIndex componentNames;
   for (pugi::xml_node c : components) {
     Component component = readComponent(source, c, owner.depth);
-    if (const Component* earlier = document.component(component.name)) {
+    if (const auto first = componentNames.add(component.name, component.line)) {
       source.fail(c, "duplicate component name '" + component.name + "' (first on line " +
-                         std::to_string(earlier->line) + ")");
+                         std::to_string(*first) + ")");
     }
     document.components.push_back(std::move(component));
   }

@@ -17,6 +17,9 @@ struct PortOwner {
   int depth = 0;                             ///< nesting level of the document, 0 at the top
 };
 
+/// The largest dimension a vector port may have [elements].
+inline constexpr int kMaxPortDimension = 1000000;
+
 /// The deepest nesting of inline word-model documents a file may have.
 inline constexpr int kMaxDocumentDepth = 64;
 

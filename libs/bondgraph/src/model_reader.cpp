@@ -6,6 +6,7 @@
 #include "bondsim/files/file_error.h"
 #include "bondsim/files/read_limited.h"
 #include "element_readers.h"
+#include "name_index.h"
 
 namespace bondsim::bondgraph {
 
@@ -74,6 +75,7 @@ Model readModelString(std::string_view xml, const std::string& sourceName) {
   model.name = source.required(root, "name");
   std::vector<pugi::xml_node> parameters;
   pugi::xml_node document;
+  detail::NameIndex outputNames;
   for (pugi::xml_node child : source.children(root, {{"description", Repeat::Once},
                                                      {"library", Repeat::Many},
                                                      {"run", Repeat::Once},
@@ -97,11 +99,9 @@ Model readModelString(std::string_view xml, const std::string& sourceName) {
       document = child;
     } else {
       Output output = readOutput(source, child);
-      for (const Output& earlier : model.outputs) {
-        if (earlier.name == output.name) {
-          source.fail(child, "duplicate output name '" + output.name + "' (first on line " +
-                                 std::to_string(earlier.line) + ")");
-        }
+      if (const auto first = outputNames.add(output.name, output.line)) {
+        source.fail(child, "duplicate output name '" + output.name + "' (first on line " +
+                               std::to_string(*first) + ")");
       }
       model.outputs.push_back(std::move(output));
     }

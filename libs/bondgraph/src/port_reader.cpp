@@ -2,6 +2,7 @@
 
 #include "bondsim/bondgraph/end_point_text.h"
 #include "element_readers.h"
+#include "name_index.h"
 
 namespace bondsim::bondgraph::detail {
 
@@ -34,8 +35,12 @@ Port readPort(const XmlSource& source, pugi::xml_node node, Point* position) {
     source.fail(node, "port kind must be 'power', 'in' or 'out', not '" + kind + "'");
   }
   port.spec.dimension = source.integer(node, "dimension", 1);
-  if (port.spec.dimension < 1 || port.spec.dimension > 1000000) {
-    source.fail(node, "dimension must be at least 1, not " + std::to_string(port.spec.dimension));
+  if (port.spec.dimension < 1 || port.spec.dimension > kMaxPortDimension) {
+    source.fail(
+        node, port.spec.dimension < 1
+                  ? "dimension must be at least 1, not " + std::to_string(port.spec.dimension)
+                  : "dimension " + std::to_string(port.spec.dimension) + " is over the limit of " +
+                        std::to_string(kMaxPortDimension));
   }
   port.side = source.optional(node, "side").value_or("left");
   if (port.side != "left" && port.side != "right" && port.side != "top" && port.side != "bottom") {
@@ -54,12 +59,11 @@ Port readPort(const XmlSource& source, pugi::xml_node node, Point* position) {
 
 void checkUniquePorts(const XmlSource& source, const std::vector<pugi::xml_node>& nodes,
                       const std::vector<Port>& ports) {
+  NameIndex seen;
   for (std::size_t i = 0; i < ports.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (ports[j].spec.name == ports[i].spec.name) {
-        source.fail(nodes[i], "duplicate port name '" + ports[i].spec.name + "' (first on line " +
-                                  std::to_string(source.line(nodes[j])) + ")");
-      }
+    if (const auto first = seen.add(ports[i].spec.name, source.line(nodes[i]))) {
+      source.fail(nodes[i], "duplicate port name '" + ports[i].spec.name + "' (first on line " +
+                                std::to_string(*first) + ")");
     }
   }
 }
@@ -81,13 +85,12 @@ Parameter readParameter(const XmlSource& source, pugi::xml_node node) {
 std::vector<Parameter> readParameters(const XmlSource& source,
                                       const std::vector<pugi::xml_node>& nodes) {
   std::vector<Parameter> out;
+  NameIndex seen;
   for (pugi::xml_node node : nodes) {
     Parameter p = readParameter(source, node);
-    for (const Parameter& earlier : out) {
-      if (earlier.name == p.name) {
-        source.fail(node, "duplicate parameter name '" + p.name + "' (first on line " +
-                              std::to_string(earlier.line) + ")");
-      }
+    if (const auto first = seen.add(p.name, p.line)) {
+      source.fail(node, "duplicate parameter name '" + p.name + "' (first on line " +
+                            std::to_string(*first) + ")");
     }
     out.push_back(std::move(p));
   }

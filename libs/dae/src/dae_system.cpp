@@ -21,6 +21,10 @@ std::string DaeSystem::equationName(std::size_t i) const {
   return "F[" + std::to_string(i) + "]";
 }
 
+std::string DaeSystem::quadratureName(std::size_t i) const {
+  return "q[" + std::to_string(i) + "]";
+}
+
 void DaeSystem::roots(double, std::span<const double>, std::span<const double>,
                       std::span<double>) const {}
 

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "ida_diagnostics.h"
+#include "ida_failure_report.h"
 #include "ida_session.h"
 #include "number_format.h"
 
@@ -116,7 +117,15 @@ void IdaSession::fail(const std::string& flagName, const char* call, double t, b
     if (!unknowns.empty()) {
       message += "; largest weighted local errors: " + describeSuspects(unknowns);
     }
-    if (!equations.empty()) message += "; largest residuals: " + describeSuspects(equations);
+    // every residual zero there (an accepted step): blame the iterate that failed instead
+    if (equations.empty()) {
+      equations = residualsAtLastIterate(ida, system_, n_, t, kSuspectCount);
+      if (!equations.empty()) {
+        message += "; largest residuals at the last iterate: " + describeSuspects(equations);
+      }
+    } else {
+      message += "; largest residuals: " + describeSuspects(equations);
+    }
   }
   throw SolverError(message, t, flagName, std::move(unknowns), std::move(equations));
 }

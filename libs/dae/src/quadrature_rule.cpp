@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "bondsim/dae/solver_error.h"
+#include "number_format.h"
+
 namespace bondsim::dae::detail {
 
 namespace {
@@ -10,8 +13,39 @@ namespace {
 constexpr int kMaxDepth = 20;
 }  // namespace
 
-QuadratureRule::QuadratureRule(std::size_t size, double rtol, double atol)
-    : size_(size), rtol_(rtol), atol_(atol) {}
+QuadratureRule::QuadratureRule(std::size_t size, double rtol, double atol, Names names,
+                               QuadratureBudget budget)
+    : size_(size), rtol_(rtol), atol_(atol), names_(std::move(names)), budget_(budget) {}
+
+std::string QuadratureRule::name(std::size_t i) const {
+  return names_ ? names_(i) : "q[" + std::to_string(i) + "]";
+}
+
+void QuadratureRule::evaluate(const Rates& rates, double t, std::span<double> out) {
+  if (evaluations_ >= budget_.perInterval) {
+    throw SolverError("quadrature '" + name(unconverged_) + "' did not converge within " +
+                          std::to_string(budget_.perInterval) +
+                          " rate evaluations over the step from t = " + formatNumber(a_) + " to " +
+                          formatNumber(b_) + " s",
+                      a_);
+  }
+  if (total_ >= budget_.total) {
+    throw SolverError("the quadratures used up their budget of " + std::to_string(budget_.total) +
+                          " rate evaluations by t = " + formatNumber(a_) +
+                          " s; the last to miss its tolerance was '" + name(unconverged_) + "'",
+                      a_);
+  }
+  rates(t, out);
+  ++evaluations_;
+  ++total_;
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (!std::isfinite(out[i])) {
+      throw SolverError("the rate of quadrature '" + name(i) + "' is " + formatNumber(out[i]) +
+                            " at t = " + formatNumber(t) + " s",
+                        t);
+    }
+  }
+}
 
 void QuadratureRule::simpson(const Panel& p, std::vector<double>& out) const {
   const double w = (p.b - p.a) / 6.0;
@@ -22,17 +56,17 @@ void QuadratureRule::simpson(const Panel& p, std::vector<double>& out) const {
 long QuadratureRule::integrate(const Rates& rates, double a, double b, std::span<double> q) {
   evaluations_ = 0;
   if (!(b > a)) return 0;
+  a_ = a;
+  b_ = b;
   Panel p{a, b, std::vector<double>(size_), std::vector<double>(size_), std::vector<double>(size_),
           {}};
   if (!lastRates_.empty() && lastTime_ == a) {
     p.fa = lastRates_;
   } else {
-    rates(a, p.fa);
-    ++evaluations_;
+    evaluate(rates, a, p.fa);
   }
-  rates(0.5 * (a + b), p.fm);
-  rates(b, p.fb);
-  evaluations_ += 2;
+  evaluate(rates, 0.5 * (a + b), p.fm);
+  evaluate(rates, b, p.fb);
   lastTime_ = b;
   lastRates_ = p.fb;
   simpson(p, p.whole);
@@ -46,9 +80,8 @@ void QuadratureRule::refine(const Rates& rates, Panel p, double share, int depth
   const double m = 0.5 * (p.a + p.b);
   Panel left{p.a, m, p.fa, std::vector<double>(size_), p.fm, {}};
   Panel right{m, p.b, p.fm, std::vector<double>(size_), p.fb, {}};
-  rates(0.5 * (p.a + m), left.fm);
-  rates(0.5 * (m + p.b), right.fm);
-  evaluations_ += 2;
+  evaluate(rates, 0.5 * (p.a + m), left.fm);
+  evaluate(rates, 0.5 * (m + p.b), right.fm);
   simpson(left, left.whole);
   simpson(right, right.whole);
   bool converged = true;
@@ -56,6 +89,7 @@ void QuadratureRule::refine(const Rates& rates, Panel p, double share, int depth
     const double halves = left.whole[i] + right.whole[i];
     const double tolerance = share * (rtol_ * std::abs(q[i] + halves) + atol_);
     converged = std::abs(halves - p.whole[i]) <= 15.0 * tolerance;
+    if (!converged) unconverged_ = i;
   }
   if (converged || depth >= kMaxDepth) {
     // Richardson's correction of the two halves

@@ -2,6 +2,7 @@
 #include "bondsim/expr/substitute.h"
 
 #include <algorithm>
+#include <atomic>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -11,6 +12,8 @@ namespace bondsim::expr {
 namespace {
 
 using Lookup = std::function<std::optional<Expr>(const std::string&)>;
+
+std::atomic<long long> walked{0};
 
 Expr replace(const Expr& e, const Lookup& lookup, std::unordered_map<const Node*, Expr>& memo) {
   if (e.isConstant()) return e;
@@ -42,7 +45,9 @@ void collect(const Expr& e, std::unordered_set<const Node*>& seen, std::vector<s
 Expr substituteWith(const Expr& e, const Lookup& lookup) {
   checkDepth(e, "substitute");
   std::unordered_map<const Node*, Expr> memo;
-  return replace(e, lookup, memo);
+  Expr result = replace(e, lookup, memo);
+  walked.fetch_add(static_cast<long long>(memo.size()) + 1, std::memory_order_relaxed);
+  return result;
 }
 
 Expr substitute(const Expr& e, const Substitution& replacements) {
@@ -65,6 +70,7 @@ std::vector<std::string> freeVariables(const Expr& e) {
   std::unordered_set<const Node*> seen;
   std::vector<std::string> names;
   collect(e, seen, names);
+  walked.fetch_add(static_cast<long long>(seen.size()), std::memory_order_relaxed);
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
@@ -73,6 +79,10 @@ std::vector<std::string> freeVariables(const Expr& e) {
 bool dependsOn(const Expr& e, std::string_view name) {
   const std::vector<std::string> names = freeVariables(e);
   return std::binary_search(names.begin(), names.end(), name, std::less<>());
+}
+
+long long walkedNodes() {
+  return walked.load(std::memory_order_relaxed);
 }
 
 }  // namespace bondsim::expr

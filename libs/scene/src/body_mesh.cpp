@@ -45,6 +45,25 @@ void cuboid(Mesh& m, const Vec3& size) {
 
 }  // namespace
 
+long long bodyTriangleCount(const BodyNode& body) {
+  const long long n = std::max(3, body.resolution);
+  switch (body.kind) {
+    case BodyKind::Part:
+      return body.mesh ? static_cast<long long>(body.mesh->triangles.size()) : 0;
+    case BodyKind::Cuboid:
+      return 12;
+    case BodyKind::Cylinder:
+      return 2 * n * 3;
+    case BodyKind::Cone:
+      return 2 * n * 2;
+    case BodyKind::Sphere:
+      return 2 * n * std::max(2LL, n / 2);
+    case BodyKind::Revolution:
+      return body.profile.empty() ? 0 : 2 * n * static_cast<long long>(body.profile.size() - 1);
+  }
+  return 0;
+}
+
 Mesh bodyMesh(const BodyNode& body) {
   Mesh m;
   const int n = std::max(3, body.resolution);

@@ -121,7 +121,13 @@ class Validator {
         }
       }
       if (isBodyOrAssembly(c->name)) {
-        if (const auto id = parseInteger(c->attributeOr("id", ""))) seen.emplace(*id, c.get());
+        if (const auto id = parseInteger(c->attributeOr("id", ""))) {
+          seen.emplace(*id, c.get());
+        } else if (const ElementSpec* spec = Schema::scene().element(c->name, ElementRole::Nested);
+                   spec && c->hasAttribute("id")) {
+          // a bad id is the fault of the body that holds it, not of a later ref to it
+          checkAttributes(*c, *spec);
+        }
       }
     }
   }

@@ -130,7 +130,7 @@ void InstanceBuilder::expandContent(const Element& container, const Context& ctx
     const std::string& n = c->name;
     if (n == "link") continue;  // evaluated by addJoint
     if (n == "assembly") {
-      addAssembly(*c, local);
+      addAssembly(*c, ctx.file, local);
     } else if (n == "render") {
       addRender(*c, ctx, local);
     } else if (n == "probe") {

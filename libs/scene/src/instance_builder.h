@@ -39,7 +39,7 @@ class InstanceBuilder {
   void addInstance(const Element& ref, const Context& ctx);
   void addJoint(const Element& joint, const Context& ctx);
   void addBody(const Element& body, const Context& ctx, LocalItems& local);
-  void addAssembly(const Element& assembly, LocalItems& local);
+  void addAssembly(const Element& assembly, const std::string& file, LocalItems& local);
   void addRender(const Element& render, const Context& ctx, const LocalItems& local);
   void addProbe(const Element& probe, const Context& ctx);
   void claimPath(const std::string& path, const std::string& file, const Element& e);
@@ -50,6 +50,7 @@ class InstanceBuilder {
   SceneInstance& out_;
   std::vector<std::string> stack_;  // normalised files being expanded, for cycle detection
   std::map<std::string, std::string> paths_;  // claimed path -> "file:line"
+  long long triangles_ = 0;                   // drawn by the renders so far, for the scene's budget
 };
 
 }  // namespace bondsim::scene::detail

@@ -1,4 +1,7 @@
 // InstanceBuilder's leaf elements: bodies (reading STL parts), assemblies, renders, probes
+#include <algorithm>
+
+#include "bondsim/scene/body_mesh.h"
 #include "bondsim/scene/values.h"
 #include "instance_builder.h"
 #include "transform_math.h"
@@ -56,6 +59,17 @@ void InstanceBuilder::addBody(const Element& e, const Context& ctx, LocalItems& 
       }
     }
   }
+  if (const long long triangles = bodyTriangleCount(b);
+      b.kind != BodyKind::Part && triangles > kMaxPrimitiveTriangles) {
+    throw SceneError(ctx.file, e.line,
+                     "<" + e.name + ">: " + std::to_string(triangles) + " triangles (resolution " +
+                         std::to_string(b.resolution) +
+                         (b.kind == BodyKind::Revolution
+                              ? ", " + std::to_string(b.profile.size()) + " profile points"
+                              : std::string()) +
+                         ") are over the limit of " + std::to_string(kMaxPrimitiveTriangles) +
+                         " for one primitive");
+  }
   out_.bodies.push_back(std::move(b));
   const int index = static_cast<int>(out_.bodies.size() - 1);
   const BodyNode& stored = out_.bodies.back();
@@ -63,13 +77,23 @@ void InstanceBuilder::addBody(const Element& e, const Context& ctx, LocalItems& 
   local.labels[stored.id] = stored.name.empty() ? e.name + std::to_string(stored.id) : stored.name;
 }
 
-void InstanceBuilder::addAssembly(const Element& assembly, LocalItems& local) {
+void InstanceBuilder::addAssembly(const Element& assembly, const std::string& file,
+                                  LocalItems& local) {
   const Transform t = transformListOf(assembly);
   std::vector<VisualItem> items;
+  long long weight = 0;
   for (double r :
        parseNumberList(assembly.attributeOr("ref", "")).value_or(std::vector<double>{})) {
     for (const VisualItem& item : local.items[static_cast<long long>(r)]) {
       items.push_back({item.body, multiply(t, item.offset)});
+      // nested assemblies multiply: each item draws at least one triangle
+      weight +=
+          std::max(1LL, bodyTriangleCount(out_.bodies.at(static_cast<std::size_t>(item.body))));
+      if (weight > kMaxSceneTriangles) {
+        throw SceneError(file, assembly.line,
+                         "<assembly>: its bodies make more than the budget of " +
+                             std::to_string(kMaxSceneTriangles) + " triangles for one scene");
+      }
     }
   }
   const long long id = parseInteger(assembly.attributeOr("id", "0")).value_or(0);
@@ -86,6 +110,15 @@ void InstanceBuilder::addRender(const Element& render, const Context& ctx,
   v.colour = parseColour(render.attributeOr("color", "lightgray")).value_or(Colour{});
   v.opacity = parseNumber(render.attributeOr("opacity", "1")).value_or(1.0);
   v.items = local.items.at(ref);
+  for (const VisualItem& item : v.items) {
+    triangles_ += bodyTriangleCount(out_.bodies.at(static_cast<std::size_t>(item.body)));
+  }
+  if (triangles_ > kMaxSceneTriangles) {
+    throw SceneError(ctx.file, render.line,
+                     "<render>: with it the scene draws " + std::to_string(triangles_) +
+                         " triangles, over the budget of " + std::to_string(kMaxSceneTriangles) +
+                         " for one scene");
+  }
   v.file = ctx.file;
   v.line = render.line;
   out_.visuals.push_back(std::move(v));

@@ -17,6 +17,7 @@
 #include "compiled_data.h"
 #include "flattener.h"
 #include "output_partition.h"
+#include "quadrature_selection.h"
 #include "trivial_elimination.h"
 
 namespace bondsim::dae {
@@ -82,7 +83,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   };
 
   // output-only states with error-control off, each rate free of the others: quadratures
-  std::map<std::size_t, std::pair<std::size_t, Expr>> quadrature;  // state -> (rate eq, rate)
+  compiler::QuadratureCandidates quadrature;  // state -> (rate eq, rate)
   for (std::size_t i = 0; i < states; ++i) {
     if (!part.outputState[i]) continue;
     const std::size_t p = part.stateOfRate[i];
@@ -95,20 +96,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     quadrature.emplace(
         p, std::make_pair(i, r.op() == expr::Op::Sub ? r.arg(1) : expr::simplify(-r.arg(1))));
   }
-  for (bool dropped = true; dropped;) {
-    dropped = false;
-    for (auto it = quadrature.begin(); it != quadrature.end();) {
-      bool usesOne = false;
-      for (const auto& [q, unused] : quadrature)
-        usesOne |= expr::dependsOn(it->second.second, names[q]);
-      if (usesOne) {
-        it = quadrature.erase(it);
-        dropped = true;
-      } else {
-        ++it;
-      }
-    }
-  }
+  compiler::dropQuadraturesReadingOthers(quadrature, names);
   if (reduced.unknowns.size() - part.explicitCount == quadrature.size()) quadrature.clear();
 
   auto data = std::make_shared<CompiledData>();

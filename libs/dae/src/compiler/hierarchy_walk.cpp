@@ -180,11 +180,11 @@ class Walker {
         element(c, path, origin, scope);
       }
     }
-    for (const auto& b : doc.bonds) connect(b, true, doc, prefix, ownerPorts, file);
-    for (const auto& s : doc.signals) connect(s, false, doc, prefix, ownerPorts, file);
+    for (const auto& b : doc.bonds) connect(b, true, prefix, ownerPorts, file);
+    for (const auto& s : doc.signals) connect(s, false, prefix, ownerPorts, file);
   }
 
-  End resolve(const bondgraph::EndPoint& p, const Document& doc, const std::string& prefix,
+  End resolve(const bondgraph::EndPoint& p, const std::string& prefix,
               const std::vector<PortSpec>* ownerPorts, const Origin& origin) {
     End end;
     const std::vector<PortSpec>* ports = ownerPorts;
@@ -193,11 +193,13 @@ class Walker {
       if (ownerPorts == nullptr) fail(origin, "the top document has no port '" + p.port + "'");
       end.inside = true;
     } else {
-      if (doc.component(p.component) == nullptr) {
+      path = join(prefix, p.component);
+      // every component of doc was walked before its connections
+      const auto known = portsOf_.find(path);
+      if (known == portsOf_.end()) {
         fail(origin, "connection names unknown component '" + p.component + "'");
       }
-      path = join(prefix, p.component);
-      ports = portsOf_.at(path);
+      ports = known->second;
       end.component = p.component;
     }
     const PortSpec* spec = nullptr;
@@ -225,12 +227,11 @@ class Walker {
     return end;
   }
 
-  void connect(const bondgraph::Connection& conn, bool power, const Document& doc,
-               const std::string& prefix, const std::vector<PortSpec>* ownerPorts,
-               const std::string& file) {
+  void connect(const bondgraph::Connection& conn, bool power, const std::string& prefix,
+               const std::vector<PortSpec>* ownerPorts, const std::string& file) {
     const Origin origin{file, conn.line, prefix};
-    const End from = resolve(conn.from, doc, prefix, ownerPorts, origin);
-    const End to = resolve(conn.to, doc, prefix, ownerPorts, origin);
+    const End from = resolve(conn.from, prefix, ownerPorts, origin);
+    const End to = resolve(conn.to, prefix, ownerPorts, origin);
     const bondgraph::PortRef a{from.component, &from.effective};
     const bondgraph::PortRef b{to.component, &to.effective};
     if (power != (from.effective.kind == PortKind::Power)) {

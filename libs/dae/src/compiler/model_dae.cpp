@@ -298,6 +298,9 @@ std::string ModelDae::unknownName(std::size_t i) const {
 std::string ModelDae::equationName(std::size_t i) const {
   return model_.equationName(i);
 }
+std::string ModelDae::quadratureName(std::size_t i) const {
+  return model_.data().quadratureNames.at(i);
+}
 std::size_t ModelDae::rootCount() const {
   return model_.data().roots.outputCount();
 }

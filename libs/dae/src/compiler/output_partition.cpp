@@ -4,6 +4,7 @@
 #include <bondsim/expr/operators.h>
 #include <bondsim/expr/simplify.h>
 
+#include <deque>
 #include <map>
 
 #include "flat_system.h"
@@ -59,14 +60,17 @@ OutputPartition partitionOutputs(const std::vector<std::string>& names, std::siz
   out.outputState.assign(states, false);
   out.stateOfRate.assign(states, 0);
   if (!enabled || residuals.size() != n || lowered.size() != n) return out;
-  // each rate equation names the derivative of exactly one state: pair them
+  // each rate equation names the derivative of exactly one state: pair them (one walk each)
+  std::map<std::string, std::size_t, std::less<>> stateOfDerivative;
+  for (std::size_t x = 0; x < states; ++x) stateOfDerivative.emplace(derivativeName(names[x]), x);
   std::vector<std::size_t> rateOf(states, n);
   for (std::size_t e = 0; e < states; ++e) {
     std::size_t found = n;
-    for (std::size_t x = 0; x < states; ++x) {
-      if (!expr::dependsOn(residuals[e], derivativeName(names[x]))) continue;
+    for (const auto& v : expr::freeVariables(residuals[e])) {
+      const auto it = stateOfDerivative.find(v);
+      if (it == stateOfDerivative.end()) continue;
       if (found != n) return out;
-      found = x;
+      found = it->second;
     }
     if (found == n || rateOf[found] != n) return out;
     rateOf[found] = e;
@@ -79,41 +83,46 @@ OutputPartition partitionOutputs(const std::vector<std::string>& names, std::siz
   std::vector<std::size_t> uses(n);
   for (std::size_t u = 0; u < n; ++u) uses[u] = users[u].size();
   std::vector<bool> active(residuals.size(), true), peeled(n, false);
+  // unknowns left with one user, in the order they got there: each is tried once, because
+  // its one user stays the same until that user is removed
+  std::deque<std::size_t> sinks;
+  for (std::size_t u = 0; u < n; ++u) {
+    if (uses[u] == 1) sinks.push_back(u);
+  }
   const auto remove = [&](std::size_t e) {
     active[e] = false;
-    for (std::size_t u : rows[e]) --uses[u];
+    for (std::size_t u : rows[e]) {
+      if (--uses[u] == 1) sinks.push_back(u);
+    }
   };
   // peel sinks until none is left; peeled algebraic values in peel order
   std::vector<std::pair<std::string, Expr>> order, orderLowered;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t u = 0; u < n; ++u) {
-      if (peeled[u] || uses[u] != 1) continue;
-      std::size_t e = 0;
-      for (std::size_t candidate : users[u]) {
-        if (active[candidate]) e = candidate;
-      }
-      if (u < states) {
-        // a state only its own rate mentions: it stays in IDA, nothing solved with it needs it
-        if (e != rateOf[u]) continue;
-        peeled[u] = true;
-        out.outputState[e] = true;
-        out.stateOfRate[e] = u;
-        remove(e);
-        changed = true;
-        continue;
-      }
-      Expr value, valueLowered;
-      if (e < states || !solveLinear(residuals[e], names[u], value) ||
-          !solveLinear(lowered[e], names[u], valueLowered))
-        continue;
-      peeled[u] = true;
-      out.keptEquation[e] = false;
-      remove(e);
-      order.emplace_back(names[u], value);
-      orderLowered.emplace_back(names[u], valueLowered);
-      changed = true;
+  while (!sinks.empty()) {
+    const std::size_t u = sinks.front();
+    sinks.pop_front();
+    if (peeled[u] || uses[u] != 1) continue;
+    std::size_t e = 0;
+    for (std::size_t candidate : users[u]) {
+      if (active[candidate]) e = candidate;
     }
+    if (u < states) {
+      // a state only its own rate mentions: it stays in IDA, nothing solved with it needs it
+      if (e != rateOf[u]) continue;
+      peeled[u] = true;
+      out.outputState[e] = true;
+      out.stateOfRate[e] = u;
+      remove(e);
+      continue;
+    }
+    Expr value, valueLowered;
+    if (e < states || !solveLinear(residuals[e], names[u], value) ||
+        !solveLinear(lowered[e], names[u], valueLowered))
+      continue;
+    peeled[u] = true;
+    out.keptEquation[e] = false;
+    remove(e);
+    order.emplace_back(names[u], value);
+    orderLowered.emplace_back(names[u], valueLowered);
   }
   // later peeled values are upstream of earlier ones: substitute from the last back
   for (std::size_t k = order.size(); k-- > 0;) {

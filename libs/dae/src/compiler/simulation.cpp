@@ -2,6 +2,7 @@
 
 #include "bondsim/dae/ida_solver.h"
 #include "bondsim/dae/model_dae.h"
+#include "bondsim/dae/nonfinite_check.h"
 
 #include <chrono>
 #include <cmath>
@@ -11,7 +12,8 @@ namespace bondsim::dae {
 namespace {
 
 // a model with no unknowns left: every output is explicit in t, evaluated on the grid
-SimulationResult evaluateOnly(ModelDae& system, const SolverOptions& options, OutputRow& row,
+SimulationResult evaluateOnly(const CompiledModel& model, ModelDae& system,
+                              const SolverOptions& options, OutputRow& row,
                               const std::function<bool(const OutputRow&, ModelDae&)>& onRow) {
   options.validate();
   const auto started = std::chrono::steady_clock::now();
@@ -26,6 +28,7 @@ SimulationResult evaluateOnly(ModelDae& system, const SolverOptions& options, Ou
     system.channels(t, {}, {}, row.channels);
     system.outputs(t, {}, {}, row.outputs);
     row.time = t;
+    if (!options.allowNonfinite) stopOnNonfinite(model, row, {});
     ++result.rows;
     result.run.finalTime = t;
     if (onRow && !onRow(row, system)) {
@@ -56,12 +59,13 @@ SimulationResult simulateWithSystem(const CompiledModel& model, const SolverOpti
   OutputRow row;
   row.channels.resize(model.channelNames().size());
   row.outputs.resize(model.outputNames().size());
-  if (model.size() == 0) return evaluateOnly(system, options, row, onRow);
+  if (model.size() == 0) return evaluateOnly(model, system, options, row, onRow);
   IdaSolver solver(system, options);
   result.run = solver.run([&](double t, std::span<const double> w, std::span<const double> wdot) {
     row.time = t;
     system.channels(t, w, wdot, row.channels);
     system.outputs(t, w, wdot, row.outputs);
+    if (!options.allowNonfinite) stopOnNonfinite(model, row, w);
     ++result.rows;
     return onRow ? onRow(row, system) : true;
   });

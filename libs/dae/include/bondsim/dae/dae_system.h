@@ -77,6 +77,9 @@ class DaeSystem {
   /// Human-readable name of equation i, used in error messages (default "F[i]").
   virtual std::string equationName(std::size_t i) const;
 
+  /// Human-readable name of quadrature i, used in error messages (default "q[i]").
+  virtual std::string quadratureName(std::size_t i) const;
+
   /// Number of root functions g (0: no root finding).
   virtual std::size_t rootCount() const { return 0; }
 

@@ -62,6 +62,8 @@ class ModelDae : public DaeSystem {
   std::string unknownName(std::size_t i) const override;
   /// "Component: what" of equation i.
   std::string equationName(std::size_t i) const override;
+  /// Hierarchical name of the integrator state of quadrature i.
+  std::string quadratureName(std::size_t i) const override;
   /// Root functions of the events (2 per mod / floor, 1 per comparison, sign, abs, min, max).
   std::size_t rootCount() const override;
   /// The compiled root tape.

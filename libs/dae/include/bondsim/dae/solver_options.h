@@ -28,6 +28,9 @@ struct SolverOptions {
   bool computeConsistentInitialValues = true;  ///< IDACalcIC(IDA_YA_YDP_INIT) at the start
   /// Also report a row just before and one just after each event, both at the event time.
   bool eventRows = false;
+  /// Keep running through a NaN or an infinity in a state or an output row; off, simulate()
+  /// throws NonfiniteValueError (bondsim/dae/nonfinite_check.h) naming the value and time.
+  bool allowNonfinite = false;
 
   /// Throws SolverError if a value is out of range (the message names the field).
   void validate() const;

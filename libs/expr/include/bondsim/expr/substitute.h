@@ -33,4 +33,8 @@ std::vector<std::string> freeVariables(const Expr& e);
 /// True if the variable name occurs in e.
 bool dependsOn(const Expr& e, std::string_view name);
 
+/// Distinct nodes that freeVariables, dependsOn and the substitutions have visited in this
+/// process, all threads together [nodes]: a work counter for the compiler's scaling tests.
+long long walkedNodes();
+
 }  // namespace bondsim::expr
