@@ -53,6 +53,9 @@ TEST(RunOptions, ABadValueNamesItsOption) {
             "option --t-end expects a positive number, got '0'");
   EXPECT_EQ(refusal({"model.bgm", "--pace", "slow"}),
             "--pace expects realtime or fast, got 'slow'");
+  // a timeout must fit its milliseconds
+  EXPECT_EQ(refusal({"model.bgm", "--viewer-timeout", "1e300"}),
+            "option --viewer-timeout expects at most 1000000 seconds, got '1e300'");
 }
 
 TEST(RunOptions, AnUnknownOptionIsNamedWithItsCommand) {

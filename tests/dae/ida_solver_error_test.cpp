@@ -26,7 +26,7 @@ std::string shortest(double value) {
 // x' = z, z = source(t), with the behaviour of source chosen per test
 class TwoUnknownSystem : public DaeSystem {
  public:
-  enum class Kind { kNanAfterHalf, kThrowsAfterPointThree, kBlowUp, kSingular };
+  enum class Kind { kNanAfterHalf, kThrowsAfterPointThree, kBlowUp, kSingular, kNoRootAfterHalf };
   explicit TwoUnknownSystem(Kind kind) : kind_(kind) {}
   std::size_t size() const override { return 2; }
   std::vector<bool> differentialMask() const override { return {true, false}; }
@@ -53,17 +53,23 @@ class TwoUnknownSystem : public DaeSystem {
       case Kind::kSingular:
         r[1] = 0.0 * w[1];  // z is not determined
         break;
+      case Kind::kNoRootAfterHalf:
+        // exactly solved up to t = 0.5, then z^2 + 1 = 0, which no z solves
+        r[1] = t > 0.5 ? w[1] * w[1] + 1.0 : w[1] - 1.0;
+        break;
     }
   }
   bool hasAnalyticJacobian() const override { return true; }
   const SparsePattern& jacobianPattern() const override { return pattern_; }
-  void jacobian(double, std::span<const double> w, std::span<const double>, double cj,
+  void jacobian(double t, std::span<const double> w, std::span<const double>, double cj,
                 std::span<double> values) const override {
     // column x: (0, cj), (1, d r1/dx); column z: (0, -1), (1, d r1/dz)
     values[0] = cj;
     values[1] = kind_ == Kind::kBlowUp ? -2.0 * w[0] : 0.0;
     values[2] = -1.0;
-    values[3] = kind_ == Kind::kSingular ? 0.0 : 1.0;
+    values[3] = kind_ == Kind::kSingular                     ? 0.0
+                : kind_ == Kind::kNoRootAfterHalf && t > 0.5 ? 2.0 * w[1]
+                                                             : 1.0;
   }
   std::string unknownName(std::size_t i) const override { return i == 0 ? "x" : "z"; }
   std::string equationName(std::size_t i) const override { return i == 0 ? "x' = z" : "source"; }
@@ -123,6 +129,20 @@ TEST(IdaSolverError, BlowUpNamesTheGrowingUnknown) {
       error.what(),
       HasSubstr("largest weighted local errors: " + error.suspectUnknowns().front().name + " ("));
   EXPECT_THAT(error.what(), HasSubstr("largest residuals: "));
+}
+
+TEST(IdaSolverError, AFailureAfterExactStepsNamesTheEquationOfTheStepTriedLast) {
+  // every accepted step leaves both residuals and errors at zero: the step past them is to blame
+  const SolverError error = runExpectingFailure(TwoUnknownSystem::Kind::kNoRootAfterHalf,
+                                                JacobianMode::kAnalyticSparseKlu);
+  EXPECT_GT(error.time(), 0.45);
+  EXPECT_LT(error.time(), 0.55);
+  // IDA creeps up to t = 0.5 in ever shorter steps until it gives up (IDA_TOO_MUCH_WORK)
+  EXPECT_THAT(error.what(), HasSubstr("largest residuals of the step tried last (to t = 0.5"));
+  EXPECT_THAT(error.what(), HasSubstr("): source ("));
+  ASSERT_FALSE(error.suspectEquations().empty());
+  EXPECT_EQ(error.suspectEquations().front().name, "source");
+  EXPECT_GE(error.suspectEquations().front().value, 1.0);
 }
 
 TEST(IdaSolverError, SingularJacobianFailsInCalcIc) {

@@ -12,6 +12,8 @@ namespace bondsim::cli {
 
 namespace {
 
+constexpr int kMaxTimeoutSeconds = 1000000;  // 11.6 days
+
 // channel names are words of letters, digits, '-' and '_' (at most ipc::kMaxChannelNameLength)
 bool isChannelWord(const std::string& word) {
   if (word.empty()) return false;
@@ -111,14 +113,15 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       std::optional<double> fps;
       if ((err = number(fps, true))) return err;
       out.fps = *fps;
-    } else if (run && a == "--connect-timeout") {
+    } else if (run && (a == "--connect-timeout" || a == "--viewer-timeout")) {
       std::optional<double> seconds;
       if ((err = number(seconds, true))) return err;
-      out.connectTimeout = *seconds;
-    } else if (run && a == "--viewer-timeout") {
-      std::optional<double> seconds;
-      if ((err = number(seconds, true))) return err;
-      out.viewerTimeout = *seconds;
+      // milliseconds in a long, with room to spare
+      if (*seconds > kMaxTimeoutSeconds) {
+        return "option " + a + " expects at most " + std::to_string(kMaxTimeoutSeconds) +
+               " seconds, got '" + args[i] + "'";
+      }
+      (a == "--connect-timeout" ? out.connectTimeout : out.viewerTimeout) = *seconds;
     } else if (run && a == "--pace") {
       if ((err = value(out.pace))) return err;
       if (out.pace != "realtime" && out.pace != "fast") {

@@ -117,14 +117,23 @@ void IdaSession::fail(const std::string& flagName, const char* call, double t, b
     if (!unknowns.empty()) {
       message += "; largest weighted local errors: " + describeSuspects(unknowns);
     }
-    // every residual zero there (an accepted step): blame the iterate that failed instead
-    if (equations.empty()) {
-      equations = residualsAtLastIterate(ida, system_, n_, t, kSuspectCount);
-      if (!equations.empty()) {
-        message += "; largest residuals at the last iterate: " + describeSuspects(equations);
+    if (!equations.empty()) message += "; largest residuals: " + describeSuspects(equations);
+    // the accepted values satisfy the equations: the step that failed says more
+    std::vector<Suspect> iterate;
+    if (steps > 0) {
+      TriedStep tried = residualsOfTriedStep(ida, system_, n_, kSuspectCount);
+      iterate = std::move(tried.equations);
+      if (!iterate.empty()) {
+        message +=
+            "; largest residuals of the step tried last (to t = " + formatNumber(tried.time) +
+            "): " + describeSuspects(iterate);
       }
-    } else {
-      message += "; largest residuals: " + describeSuspects(equations);
+    }
+    if (!iterate.empty()) {
+      // blame the iterate's equations when the accepted values leave nothing, or less
+      if (equations.empty() || iterate.front().value > equations.front().value) {
+        equations = std::move(iterate);
+      }
     }
   }
   throw SolverError(message, t, flagName, std::move(unknowns), std::move(equations));

@@ -11,25 +11,29 @@
 
 namespace bondsim::dae::detail {
 
-std::vector<Suspect> residualsAtLastIterate(void* ida, const DaeSystem& system, std::size_t n,
-                                            double t, std::size_t count) {
+TriedStep residualsOfTriedStep(void* ida, const DaeSystem& system, std::size_t n,
+                               std::size_t count) {
+  TriedStep tried;
   N_Vector y = nullptr;
   N_Vector yp = nullptr;
+  double tn = 0.0, h = 0.0;
   if (IDAGetCurrentY(ida, &y) != IDA_SUCCESS || IDAGetCurrentYp(ida, &yp) != IDA_SUCCESS ||
+      IDAGetCurrentTime(ida, &tn) != IDA_SUCCESS || IDAGetCurrentStep(ida, &h) != IDA_SUCCESS ||
       y == nullptr || yp == nullptr || N_VGetArrayPointer(y) == nullptr ||
       N_VGetArrayPointer(yp) == nullptr) {
-    return {};
+    return tried;
   }
+  tried.time = tn + h;
   std::vector<double> r(n, 0.0);
   try {
-    system.residual(t, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(yp), n}, r);
+    system.residual(tried.time, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(yp), n}, r);
   } catch (const std::exception&) {
-    return {};  // reported through the callback failure
+    return tried;  // reported through the callback failure
   }
-  std::vector<Suspect> suspects = largestEntries(
+  tried.equations = largestEntries(
       r, [&](std::size_t i) { return system.equationName(i); }, count);
-  for (auto& suspect : suspects) suspect.value = std::abs(suspect.value);
-  return suspects;
+  for (auto& suspect : tried.equations) suspect.value = std::abs(suspect.value);
+  return tried;
 }
 
 }  // namespace bondsim::dae::detail

@@ -1,5 +1,5 @@
 // the equations to blame when IDA fails at values that leave every residual at zero (an
-// accepted step, or consistent initial values): the residual at the iterate IDA last tried
+// accepted step): the residual of the step IDA tried last, at its iterate and its time
 #pragma once
 
 #include <cstddef>
@@ -10,10 +10,17 @@
 
 namespace bondsim::dae::detail {
 
+/// What residualsOfTriedStep found.
+struct TriedStep {
+  double time = 0.0;               ///< tn + h of the step IDA tried last [s]
+  std::vector<Suspect> equations;  ///< the largest |F| there, largest first
+};
+
 /// The `count` equations with the largest |F| at IDA's last Newton iterate (IDAGetCurrentY
-/// and IDAGetCurrentYp of `ida`, `n` unknowns) at time t [s], largest first; empty when IDA
-/// has no iterate, the residual throws there, or it is zero there too.
-std::vector<Suspect> residualsAtLastIterate(void* ida, const DaeSystem& system, std::size_t n,
-                                            double t, std::size_t count);
+/// and IDAGetCurrentYp of `ida`, `n` unknowns) at the time of the step it tried last (tn + h,
+/// IDAGetCurrentTime + IDAGetCurrentStep); no equations when IDA has no iterate, the residual
+/// throws there, or it is zero there too.
+TriedStep residualsOfTriedStep(void* ida, const DaeSystem& system, std::size_t n,
+                               std::size_t count);
 
 }  // namespace bondsim::dae::detail
