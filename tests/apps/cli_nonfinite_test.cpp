@@ -64,4 +64,41 @@ TEST(CliNonfinite, AllowNonfiniteRunsToTheEndWithTheNanInTheFile) {
   EXPECT_EQ(rows.back().substr(0, 2), "1,");
 }
 
+const std::string kQuadrature = BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_nan_quadrature.bgm";
+
+// the count in "..., N quadrature evaluations, ..." of the run's summary (-1: none)
+long quadratureEvaluations(const std::string& output) {
+  const std::size_t end = output.find(" quadrature evaluations");
+  if (end == std::string::npos) return -1;
+  const std::size_t start = output.rfind(' ', end - 1) + 1;
+  return std::stol(output.substr(start, end - start));
+}
+
+TEST(CliNonfinite, ANanQuadratureRateStopsAtOnceNamingTheIntegrator) {
+  // before the stop, each step bisected to the depth limit: 0.1 s took 39 M evaluations
+  const std::string csv = scratch("cli_nonfinite_quadrature.csv");
+  const auto r = runProcess(BONDSIM_CLI, {"run", kQuadrature, "--out", csv});
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  // sqrt(c - t) with c = 0.055 inside the step that passes it
+  EXPECT_NE(r.output.find("bondsim-cli: the run stopped: the rate of quadrature 'Heat.y' is nan "
+                          "at t = 0.05"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(--allow-nonfinite runs on)"), std::string::npos) << r.output;
+  const auto rows = lines(readText(csv + ".partial"));
+  EXPECT_EQ(rows.size(), 1u + 6u);  // header, t = 0 .. 0.05
+}
+
+TEST(CliNonfinite, AnAllowedNanQuadratureRateIsNotBisected) {
+  const std::string csv = scratch("cli_nonfinite_quadrature_allowed.csv");
+  const auto r = runProcess(BONDSIM_CLI, {"run", kQuadrature, "--out", csv, "--allow-nonfinite"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const long evaluations = quadratureEvaluations(r.output);
+  EXPECT_GT(evaluations, 0) << r.output;
+  EXPECT_LT(evaluations, 10000) << r.output;
+  const auto rows = lines(readText(csv));
+  ASSERT_EQ(rows.size(), 1u + 11u);
+  EXPECT_EQ(rows.back().substr(rows.back().size() - 4), ",nan") << rows.back();
+}
+
 }  // namespace

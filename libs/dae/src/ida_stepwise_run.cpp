@@ -34,8 +34,9 @@ RunResult IdaSession::runStepwise(const OutputCallback& output) {
   };
   const std::size_t nq = system_.quadratureCount();
   std::vector<double> q(nq);
-  QuadratureRule rule(nq, options_.relativeTolerance, options_.absoluteTolerance,
-                      [this](std::size_t i) { return system_.quadratureName(i); });
+  QuadratureRule rule(
+      nq, options_.relativeTolerance, options_.absoluteTolerance,
+      [this](std::size_t i) { return system_.quadratureName(i); }, {}, options_.allowNonfinite);
   StepPolynomial step(n_);
   std::vector<double> wStep(n_), wdotStep(n_);
   const std::vector<std::size_t> inputs = system_.quadratureInputs();

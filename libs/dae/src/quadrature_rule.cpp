@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/solver_error.h"
 #include "number_format.h"
 
@@ -14,8 +15,13 @@ constexpr int kMaxDepth = 20;
 }  // namespace
 
 QuadratureRule::QuadratureRule(std::size_t size, double rtol, double atol, Names names,
-                               QuadratureBudget budget)
-    : size_(size), rtol_(rtol), atol_(atol), names_(std::move(names)), budget_(budget) {}
+                               QuadratureBudget budget, bool allowNonfinite)
+    : size_(size),
+      rtol_(rtol),
+      atol_(atol),
+      names_(std::move(names)),
+      budget_(budget),
+      allowNonfinite_(allowNonfinite) {}
 
 std::string QuadratureRule::name(std::size_t i) const {
   return names_ ? names_(i) : "q[" + std::to_string(i) + "]";
@@ -38,11 +44,11 @@ void QuadratureRule::evaluate(const Rates& rates, double t, std::span<double> ou
   rates(t, out);
   ++evaluations_;
   ++total_;
-  for (std::size_t i = 0; i < size_; ++i) {
+  for (std::size_t i = 0; i < size_ && !allowNonfinite_; ++i) {
     if (!std::isfinite(out[i])) {
-      throw SolverError("the rate of quadrature '" + name(i) + "' is " + formatNumber(out[i]) +
-                            " at t = " + formatNumber(t) + " s",
-                        t);
+      throw NonfiniteValueError("the rate of quadrature '" + name(i) + "' is " +
+                                    formatNumber(out[i]) + " at t = " + formatNumber(t) + " s",
+                                t);
     }
   }
 }
@@ -88,7 +94,8 @@ void QuadratureRule::refine(const Rates& rates, Panel p, double share, int depth
   for (std::size_t i = 0; i < size_ && converged; ++i) {
     const double halves = left.whole[i] + right.whole[i];
     const double tolerance = share * (rtol_ * std::abs(q[i] + halves) + atol_);
-    converged = std::abs(halves - p.whole[i]) <= 15.0 * tolerance;
+    // a non-finite rate (allowed) never converges: bisecting it would only spend the budget
+    converged = std::abs(halves - p.whole[i]) <= 15.0 * tolerance || !std::isfinite(halves);
     if (!converged) unconverged_ = i;
   }
   if (converged || depth >= kMaxDepth) {

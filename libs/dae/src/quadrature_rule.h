@@ -27,9 +27,10 @@ class QuadratureRule {
   /// Names quadrature i in messages, e.g. "Position.y".
   using Names = std::function<std::string(std::size_t)>;
 
-  /// A rule for `size` quadratures with the run's tolerances, their names and budget.
+  /// A rule for `size` quadratures with the run's tolerances, their names and budget. With
+  /// `allowNonfinite` a NaN or infinite rate is integrated as it is, without bisecting.
   QuadratureRule(std::size_t size, double rtol, double atol, Names names = {},
-                 QuadratureBudget budget = {});
+                 QuadratureBudget budget = {}, bool allowNonfinite = false);
 
   /// Adds the integral of rates over [a, b] to q (length size); returns rate evaluations made.
   /// The rates at b are kept: an interval that starts where the last one ended reuses them.
@@ -49,6 +50,7 @@ class QuadratureRule {
   double rtol_, atol_;
   Names names_;
   QuadratureBudget budget_;
+  bool allowNonfinite_;
   long evaluations_ = 0;           // in this interval
   long total_ = 0;                 // in all intervals
   double a_ = 0.0, b_ = 0.0;       // this interval [s]
