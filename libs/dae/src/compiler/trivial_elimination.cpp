@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 namespace bondsim::dae::compiler {
 
@@ -25,11 +26,16 @@ class Eliminator {
     std::map<std::string, double> coefficient;
     Expr rest = Expr::constant(0.0);
   };
-  bool hasUnknown(const Expr& e) const {
-    for (const auto& v : expr::freeVariables(e)) {
-      if (sys_.unknownIndex.count(v)) return true;
-    }
-    return false;
+  // whether e reads an unknown; memo (per node) makes a walk over all subtrees linear
+  using UnknownMemo = std::unordered_map<const void*, bool>;
+  bool hasUnknown(const Expr& e, UnknownMemo& memo) const {
+    if (e.isConstant()) return false;
+    if (e.isVariable()) return sys_.unknownIndex.count(e.name()) != 0;
+    if (const auto it = memo.find(e.id()); it != memo.end()) return it->second;
+    bool any = false;
+    for (const Expr& a : e.args()) any = hasUnknown(a, memo) || any;
+    memo.emplace(e.id(), any);
+    return any;
   }
   static bool numeric(const Expr& e, double& value) {
     if (!expr::freeVariables(e).empty()) return false;
@@ -37,8 +43,12 @@ class Eliminator {
     return std::isfinite(value);
   }
   bool affine(const Expr& e, double scale, Affine& out) const {
+    UnknownMemo memo;
+    return affine(e, scale, out, memo);
+  }
+  bool affine(const Expr& e, double scale, Affine& out, UnknownMemo& memo) const {
     using expr::Op;
-    if (!hasUnknown(e)) {
+    if (!hasUnknown(e, memo)) {
       out.rest = out.rest + Expr::constant(scale) * e;
       return true;
     }
@@ -48,17 +58,17 @@ class Eliminator {
         out.coefficient[e.name()] += scale;
         return true;
       case Op::Neg:
-        return affine(e.arg(0), -scale, out);
+        return affine(e.arg(0), -scale, out, memo);
       case Op::Add:
-        return affine(e.arg(0), scale, out) && affine(e.arg(1), scale, out);
+        return affine(e.arg(0), scale, out, memo) && affine(e.arg(1), scale, out, memo);
       case Op::Sub:
-        return affine(e.arg(0), scale, out) && affine(e.arg(1), -scale, out);
+        return affine(e.arg(0), scale, out, memo) && affine(e.arg(1), -scale, out, memo);
       case Op::Mul:
-        if (numeric(e.arg(0), c)) return affine(e.arg(1), scale * c, out);
-        if (numeric(e.arg(1), c)) return affine(e.arg(0), scale * c, out);
+        if (numeric(e.arg(0), c)) return affine(e.arg(1), scale * c, out, memo);
+        if (numeric(e.arg(1), c)) return affine(e.arg(0), scale * c, out, memo);
         return false;
       case Op::Div:
-        if (numeric(e.arg(1), c) && c != 0.0) return affine(e.arg(0), scale / c, out);
+        if (numeric(e.arg(1), c) && c != 0.0) return affine(e.arg(0), scale / c, out, memo);
         return false;
       default:
         return false;
