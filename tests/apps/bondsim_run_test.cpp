@@ -86,6 +86,21 @@ class ModellerRunTest : public QObject {
     QVERIFY(*std::max_element(data.series[0].y.begin(), data.series[0].y.end()) > 0.05);
   }
 
+  // a NaN in an output stops the run there, naming the output and the time, and the rows
+  // before it stay plotted
+  void aNanOutputStopsTheRun() {
+    ModellerWindow window;
+    QVERIFY(window.openFile(BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_nan_output.bgm"));
+    RunChoice choice;
+    choice.run.endTime = 1;
+    choice.run.outputInterval = 0.01;
+    choice.run.maxStep = 0.01;
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 60000);
+    QCOMPARE(window.runPanel()->summary(),
+             QString("Run failed: the run stopped: output 'root' is nan at t = 0.26 s"));
+  }
+
   // Stop ends a long run early and the statistics say so
   void stopEndsTheRun() {
     ModellerWindow window;
