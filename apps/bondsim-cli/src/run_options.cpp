@@ -5,15 +5,18 @@
 #include <cmath>
 #include <sstream>
 
+#include "bondsim/ipc/channel_name.h"
 #include "csv_writer.h"
 
 namespace bondsim::cli {
 
 namespace {
 
-// channel names are short words of letters, digits, '-' and '_'
+constexpr int kMaxTimeoutSeconds = 1000000;  // 11.6 days
+
+// channel names are words of letters, digits, '-' and '_' (at most ipc::kMaxChannelNameLength)
 bool isChannelWord(const std::string& word) {
-  if (word.empty() || word.size() > 64) return false;
+  if (word.empty()) return false;
   for (char c : word) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') return false;
   }
@@ -82,6 +85,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       out.suppressAlgebraic = true;
     } else if (run && a == "--event-rows") {
       out.eventRows = true;
+    } else if (run && a == "--allow-nonfinite") {
+      out.allowNonfinite = true;
     } else if (run && a == "--out") {
       err = value(out.csv);
     } else if (run && a == "--plot") {
@@ -96,19 +101,27 @@ std::optional<std::string> parseRunOptions(const std::string& command,
     } else if (run && a == "--connect") {
       out.connect = true;
       // an optional channel name: a plain word that is not the model file
-      if (i + 1 < args.size() && isChannelWord(args[i + 1])) out.channel = args[++i];
+      if (i + 1 < args.size() && isChannelWord(args[i + 1])) {
+        out.channel = args[++i];
+        if (out.channel.size() > ipc::kMaxChannelNameLength) {
+          return "--connect: the channel name '" + out.channel + "' has " +
+                 std::to_string(out.channel.size()) + " characters, more than the " +
+                 std::to_string(ipc::kMaxChannelNameLength) + " allowed";
+        }
+      }
     } else if (run && a == "--fps") {
       std::optional<double> fps;
       if ((err = number(fps, true))) return err;
       out.fps = *fps;
-    } else if (run && a == "--connect-timeout") {
+    } else if (run && (a == "--connect-timeout" || a == "--viewer-timeout")) {
       std::optional<double> seconds;
       if ((err = number(seconds, true))) return err;
-      out.connectTimeout = *seconds;
-    } else if (run && a == "--viewer-timeout") {
-      std::optional<double> seconds;
-      if ((err = number(seconds, true))) return err;
-      out.viewerTimeout = *seconds;
+      // milliseconds in a long, with room to spare
+      if (*seconds > kMaxTimeoutSeconds) {
+        return "option " + a + " expects at most " + std::to_string(kMaxTimeoutSeconds) +
+               " seconds, got '" + args[i] + "'";
+      }
+      (a == "--connect-timeout" ? out.connectTimeout : out.viewerTimeout) = *seconds;
     } else if (run && a == "--pace") {
       if ((err = value(out.pace))) return err;
       if (out.pace != "realtime" && out.pace != "fast") {

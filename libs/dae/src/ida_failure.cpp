@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "ida_diagnostics.h"
+#include "ida_failure_report.h"
 #include "ida_session.h"
 #include "number_format.h"
 
@@ -117,6 +118,23 @@ void IdaSession::fail(const std::string& flagName, const char* call, double t, b
       message += "; largest weighted local errors: " + describeSuspects(unknowns);
     }
     if (!equations.empty()) message += "; largest residuals: " + describeSuspects(equations);
+    // the accepted values satisfy the equations: the step that failed says more
+    std::vector<Suspect> iterate;
+    if (steps > 0) {
+      TriedStep tried = residualsOfTriedStep(ida, system_, n_, kSuspectCount);
+      iterate = std::move(tried.equations);
+      if (!iterate.empty()) {
+        message +=
+            "; largest residuals of the step tried last (to t = " + formatNumber(tried.time) +
+            "): " + describeSuspects(iterate);
+      }
+    }
+    if (!iterate.empty()) {
+      // blame the iterate's equations when the accepted values leave nothing, or less
+      if (equations.empty() || iterate.front().value > equations.front().value) {
+        equations = std::move(iterate);
+      }
+    }
   }
   throw SolverError(message, t, flagName, std::move(unknowns), std::move(equations));
 }
