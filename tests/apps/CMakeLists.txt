@@ -184,3 +184,24 @@ bondsim_add_gtest(element_examples_test
   LABELS e2e)
 target_compile_definitions(element_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(element_examples_test bondsim-cli)
+
+# docs/tutorial.md: the DC motor speed loop drawn from an empty model, built, run and plotted,
+# then driving a one-joint scene recorded to MP4; it takes the tutorial's screenshots
+bondsim_add_qtest(bondsim_tutorial_test
+  SOURCES bondsim_tutorial_test.cpp tutorial_images.cpp
+  LIBS bondsim_modeller_app bondsim_video_probe
+  LABELS e2e)
+target_include_directories(bondsim_tutorial_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(bondsim_tutorial_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim_tutorial_test bondsim-cli bondsim3d)
+set_tests_properties(bondsim_tutorial_test PROPERTIES TIMEOUT 900)
+# `cmake --build build/ci --target tutorial-images` rewrites docs/images/tutorial_*.png
+add_custom_target(tutorial-images
+  COMMAND ${CMAKE_COMMAND} -E env BONDSIM_DOC_IMAGES=${PROJECT_SOURCE_DIR}/docs/images
+          ${PROJECT_SOURCE_DIR}/cmake/run-with-display.sh $<TARGET_FILE:bondsim_tutorial_test>
+  DEPENDS bondsim_tutorial_test
+  WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+  COMMENT "Taking the screenshots of docs/tutorial.md into docs/images"
+  USES_TERMINAL)

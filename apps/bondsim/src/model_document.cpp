@@ -71,6 +71,8 @@ std::vector<bondgraph::Port> ModelDocument::portsOf(const Component& c) const {
     std::vector<bondgraph::Port> ports;
     for (const auto& spec : bondgraph::fixedPorts(c.kind))
       ports.push_back(placedFixedPort(c.kind, spec));
+    // and the signal inputs that modulate the element (e.g. an SE driven by a controller)
+    ports.insert(ports.end(), c.ports.begin(), c.ports.end());
     return ports;
   }
   if (!c.ports.empty() || c.reference.empty()) return c.ports;

@@ -356,8 +356,11 @@ void ModellerWindow::paste() {
 void ModellerWindow::addPort() {
   DocumentTab* t = currentTab();
   if (t == nullptr) return;
-  if (t->path().empty()) {
-    statusBar()->showMessage(tr("Open a component first: the top document has no ports"));
+  const auto selected = t->scene()->selectedComponents();
+  if (t->path().empty() && selected.size() != 1) {
+    statusBar()->showMessage(
+        tr("Select one component to add a port to it, or open a component: the top document "
+           "has no ports"));
     return;
   }
   bool ok = false;
@@ -368,6 +371,28 @@ void ModellerWindow::addPort() {
   const QString name =
       QInputDialog::getText(this, tr("Add port"), tr("Name"), QLineEdit::Normal, "p", &ok);
   if (!ok) return;
+  if (selected.size() == 1) {
+    // a port on the selected component (a junction, a block, or a signal input of an element)
+    const QStringList sides{"left", "right", "top", "bottom"};
+    const QString side =
+        QInputDialog::getItem(this, tr("Add port"), tr("Side"), sides, 0, false, &ok);
+    if (!ok) return;
+    const auto* d = t->document()->document(t->path());
+    const auto* c = d == nullptr ? nullptr : d->component(selected.front());
+    if (c == nullptr) return;
+    bondgraph::Port port;
+    port.spec.name = name.toStdString();
+    const int k = static_cast<int>(kinds.indexOf(kind));
+    port.spec.kind = k < 2    ? bondgraph::PortKind::Power
+                     : k == 2 ? bondgraph::PortKind::SignalIn
+                              : bondgraph::PortKind::SignalOut;
+    port.spec.direction =
+        k == 1 || k == 3 ? bondgraph::PowerDirection::Out : bondgraph::PowerDirection::In;
+    port.side = side.toStdString();
+    port.offset = freePortOffset(*c, port.side);
+    report(addComponentPort(*t->document(), t->path(), selected.front(), port));
+    return;
+  }
   bondgraph::PortSpec spec;
   spec.name = name.toStdString();
   const int k = static_cast<int>(kinds.indexOf(kind));
@@ -386,6 +411,17 @@ void ModellerWindow::editParameters() {
   if (t == nullptr) return;
   const auto names = t->scene()->selectedComponents();
   const bondgraph::Document* d = t->document()->document(t->path());
+  if (d != nullptr && names.empty()) {
+    // nothing selected: the parameters of the document shown (the model's own at the top)
+    bondgraph::Component owner;
+    owner.kind = bondgraph::ElementKind::Word;
+    owner.name = t->path().empty() ? t->document()->model().name : t->path().back();
+    owner.parameters = d->parameters;
+    ParameterDialog dialog(owner, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    report(setDocumentParameters(*t->document(), t->path(), dialog.parameters()));
+    return;
+  }
   if (names.size() != 1 || d == nullptr || d->component(names.front()) == nullptr) {
     statusBar()->showMessage(tr("Select one component to edit its parameters"));
     return;

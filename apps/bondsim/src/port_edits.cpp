@@ -1,6 +1,7 @@
 #include "port_edits.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -26,6 +27,20 @@ Component& find(Document& d, const std::string& name) {
 }
 
 }  // namespace
+
+double freePortOffset(const Component& component, const std::string& side) {
+  // halves, then quarters, then eighths ... of the side, the middle first
+  for (int parts = 2; parts <= 64; parts *= 2)
+    for (int k = 1; k < parts; k += 2) {
+      const double offset = static_cast<double>(k) / parts;
+      const bool taken = std::any_of(
+          component.ports.begin(), component.ports.end(), [&](const bondgraph::Port& p) {
+            return p.side == side && std::abs(p.offset - offset) < 0.5 / parts;
+          });
+      if (!taken) return offset;
+    }
+  return 0.5;
+}
 
 EditResult addDocumentPort(ModelDocument& doc, const DocumentPath& path, const PortSpec& spec,
                            Point position) {
@@ -90,10 +105,20 @@ EditResult addComponentPort(ModelDocument& doc, const DocumentPath& path,
   return doc.edit(
       QObject::tr("Add port %1").arg(QString::fromStdString(port.spec.name)), [&](Model& m) {
         Component& c = find(ModelDocument::editableDocument(m, path), component);
-        if (!bondgraph::hasDeclaredPorts(c.kind))
-          throw std::runtime_error("'" + c.name + "' is a " +
-                                   std::string(bondgraph::kindName(c.kind)) +
-                                   ": its ports are fixed");
+        // an element with fixed ports may still take signal inputs that modulate it
+        const bool modulation = !bondgraph::hasDeclaredPorts(c.kind) &&
+                                bondgraph::isBondGraphElement(c.kind) &&
+                                port.spec.kind == bondgraph::PortKind::SignalIn;
+        if (!bondgraph::hasDeclaredPorts(c.kind) && !modulation)
+          throw std::runtime_error(
+              "'" + c.name + "' is a " + std::string(bondgraph::kindName(c.kind)) +
+              ": its ports are fixed" +
+              (bondgraph::isBondGraphElement(c.kind) ? "; it may take signal inputs only" : ""));
+        if (modulation)
+          for (const PortSpec& fixed : bondgraph::fixedPorts(c.kind))
+            if (fixed.name == port.spec.name)
+              throw std::runtime_error("'" + c.name + "' already has a port '" + port.spec.name +
+                                       "'");
         if (!c.reference.empty())
           throw std::runtime_error("the ports of '" + c.name + "' come from library component '" +
                                    c.reference + "'");
