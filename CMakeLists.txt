@@ -13,7 +13,6 @@ option(BONDSIM_WERROR "Treat compiler warnings in our own code as errors" OFF)
 option(BONDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BONDSIM_BUILD_TESTS "Build the test suite" ON)
 option(BONDSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(BONDSIM_UNITY_BUILD "Unity builds of the libraries and app libraries (faster from scratch)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BondsimWarnings)

@@ -26,14 +26,4 @@ function(bondsim_add_library name)
     target_compile_definitions(bondsim_${name} PRIVATE ${ARG_PRIVATE_DEFS})
   endif()
   bondsim_target_defaults(bondsim_${name})
-  bondsim_unity(bondsim_${name})
-endfunction()
-
-# bondsim_unity(<target>): under BONDSIM_UNITY_BUILD, compile the target's sources in batches of
-# 8 per translation unit, so that each batch parses the shared headers once (the demo's build
-# from scratch); the sources must not define clashing names in anonymous namespaces
-function(bondsim_unity target)
-  if(BONDSIM_UNITY_BUILD)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  endif()
 endfunction()

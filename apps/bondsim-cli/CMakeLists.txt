@@ -20,7 +20,6 @@ target_compile_definitions(bondsim_cli_app PUBLIC BONDSIM_VERSION="${PROJECT_VER
 # bondgraph has members named like the Qt keywords (signals)
 target_compile_definitions(bondsim_cli_app PRIVATE QT_NO_KEYWORDS)
 bondsim_target_defaults(bondsim_cli_app)
-bondsim_unity(bondsim_cli_app)
 
 add_executable(bondsim-cli main.cpp)
 target_link_libraries(bondsim-cli PRIVATE bondsim_cli_app)

@@ -36,7 +36,6 @@ include(GNUInstallDirs)
 target_compile_definitions(bondsim_modeller_app PRIVATE
   BONDSIM_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/bondsim")
 bondsim_target_defaults(bondsim_modeller_app)
-bondsim_unity(bondsim_modeller_app)
 
 add_executable(bondsim main.cpp)
 target_link_libraries(bondsim PRIVATE bondsim_modeller_app)

@@ -30,7 +30,6 @@ target_link_libraries(bondsim3d_app PUBLIC
   bondsim::ui bondsim::render bondsim::scene bondsim::ipc Qt6::Widgets Qt6::Test)
 target_compile_definitions(bondsim3d_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}")
 bondsim_target_defaults(bondsim3d_app)
-bondsim_unity(bondsim3d_app)
 
 add_executable(bondsim3d main.cpp)
 target_link_libraries(bondsim3d PRIVATE bondsim3d_app)
