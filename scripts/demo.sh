@@ -40,6 +40,15 @@ esac
 out=${BONDSIM_DEMO_OUT:-$root/demo-output}
 t_end=${BONDSIM_DEMO_T_END:-50}
 
+# cpu=CPU seconds (user + system) of the finished child processes so far, from bash's `times`
+# (run in this shell: a subshell would count only its own children)
+child_cpu() {
+  local f
+  f=$(mktemp)
+  times >"$f"
+  cpu=$(awk 'NR == 2 { s = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); s += p[1] * 60 + p[2] } printf "%.0f", s }' "$f")
+  rm -f "$f"
+}
 start=$(date +%s)
 bash scripts/install-deps.sh
 installed=$(date +%s)
@@ -50,9 +59,14 @@ export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
 cmake --preset release
 # only the two programs the demo runs; scripts/test.sh builds everything
+child_cpu
+cpu_before=$cpu
 cmake --build --preset release --target bondsim-cli bondsim3d
 built=$(date +%s)
-echo "demo.sh: build took $((built - installed)) s"
+child_cpu
+# on a shared machine the wall time says little: the CPU time and the load say how loaded it was
+echo "demo.sh: build took $((built - installed)) s (CPU $((cpu - cpu_before)) s on $(nproc) cores," \
+  "load average $(cut -d' ' -f1-3 /proc/loadavg))"
 # the phase times, printed however the demo ends
 trap 'end=$(date +%s); echo "demo.sh: total time $((end - start)) s (set-up $((installed - start)) s, build $((built - installed)) s, demo $((end - built)) s)"' EXIT
 

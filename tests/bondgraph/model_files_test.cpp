@@ -42,8 +42,9 @@ fs::path scratch(const std::string& name) {
 
 TEST(ModelFiles, TheExpectedExamplesExist) {
   const fs::path root = fs::path(BONDSIM_SOURCE_DIR) / "models";
-  for (const char* name : {"examples/rlc.bgm", "examples/mass_spring_damper.bgm",
-                           "examples/dc_motor.bgm", "examples/hierarchical_vector.bgm"}) {
+  for (const char* name :
+       {"examples/rlc.bgm", "examples/mass_spring_damper.bgm", "examples/dc_motor.bgm",
+        "examples/hierarchical_vector.bgm", "examples/tutorial/dc_motor_speed.bgm"}) {
     EXPECT_TRUE(fs::is_regular_file(root / name)) << name;
   }
   EXPECT_GE(modelFiles(".bgc").size(), 1u);
