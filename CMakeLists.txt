@@ -11,6 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BONDSIM_WERROR "Treat compiler warnings in our own code as errors" OFF)
 option(BONDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BONDSIM_FUZZ "Build the fuzz targets of tests/fuzz with libFuzzer (clang; the fuzz preset)" OFF)
 option(BONDSIM_BUILD_TESTS "Build the test suite" ON)
 option(BONDSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
