@@ -60,6 +60,11 @@ TEST(StlMesh, Errors) {
   EXPECT_NE(errorOf("solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 zz\n")
                 .find("mem.stl:4: ASCII STL: expected a number, got 'zz'"),
             std::string::npos);
+  // STL stores float32: a finite double beyond its range would be written as inf (found by
+  // tests/fuzz/stl_reader_fuzz.cpp; tests/fuzz/corpus/stl_reader/malformed_float_overflow.stl)
+  EXPECT_NE(errorOf("solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 1e39\n")
+                .find("mem.stl:4: ASCII STL: number out of the float range of STL: '1e39'"),
+            std::string::npos);
   EXPECT_NE(errorOf("solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n")
                 .find("unexpected end of file"),
             std::string::npos);

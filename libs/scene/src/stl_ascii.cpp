@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "bondsim/scene/scene_error.h"
 
@@ -43,6 +44,9 @@ class Tokens {
     const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
     if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
       fail("expected a number, got '" + std::string(t) + "'");
+    // STL stores float32: a larger value would turn into inf when the mesh is written
+    if (std::abs(v) > std::numeric_limits<float>::max())
+      fail("number out of the float range of STL: '" + std::string(t) + "'");
     return v;
   }
   Vec3 vec() {
