@@ -35,8 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzzCheck(ex::toString(reread) == printed, "printed text prints the same: " + printed);
   try {
     const ex::Expr simple = ex::simplify(tree);
-    const ex::Expr derivative = ex::differentiate(simple, "x");
-    (void)ex::toString(derivative);
+    // the derivative is a shared tree: printing it whole may be exponential in its size, so it
+    // is only built (every model's Jacobian is built the same way, never printed)
+    (void)ex::differentiate(simple, "x");
   } catch (const std::length_error&) {
     // a tree deeper than kMaxExprDepth is refused by the recursive passes, by design
   }
