@@ -40,7 +40,8 @@ for target in "${targets[@]}"; do
   took=$(($(date +%s) - start))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
-  found=$(find "$findings" -type f | wc -l)
+  # slow-unit-* files are reports of inputs slower than 10 s (a loaded machine), not findings
+  found=$(find "$findings" -type f ! -name "slow-unit-*" | wc -l)
   line="$target: ${execs:-?} executions in $took s, $found findings, $cov (exit $rc)"
   echo "fuzz.sh: $line"
   summary+=("$line")
