@@ -49,7 +49,7 @@ TEST(SceneFiles, EveryFileRoundTripsByteIdentically) {
   auto files = sceneFiles(std::filesystem::path(BONDSIM_SOURCE_DIR) / "models");
   const auto fixtures = sceneFiles(test::dataRoot());
   files.insert(files.end(), fixtures.begin(), fixtures.end());
-  ASSERT_EQ(files.size(), 9u + 5u);  // models: the Robotino 6, Arm3 3
+  ASSERT_EQ(files.size(), 11u + 5u);  // models: the Robotino 6, Arm3 3, the tutorial 2
   for (const auto& file : files) {
     const Document doc = readFile(file);
     EXPECT_NO_THROW(validateDocument(doc)) << file;
