@@ -301,6 +301,7 @@ class TutorialTest : public QObject {
         "tutorial_pi_block.png"));
     QCOMPARE(*doc().model().root.component("Fun")->property("y"), std::string("Kp*u + Ki*z"));
     fit();
+    window_->statusBar()->clearMessage();  // the refusal above is not this picture's subject
     QVERIFY(shot(window_, "tutorial_speed_loop.png"));
   }
 
