@@ -98,6 +98,13 @@ void simulatorCaughtInQueue(const std::string& spec, bool stops, const std::stri
   const double seconds =
       std::chrono::duration<double>(viewer.connectedAt[second.pid()] - caught).count();
   EXPECT_LT(seconds, 2.0) << viewer.allTexts();
+  // the viewer reports the session's end after the simulator has exited: wait for the report
+  const auto reported = [&] {
+    const std::string all = viewer.allTexts();
+    return all.find(firstEnd) != std::string::npos &&
+           all.find("closed the session after 20 frames") != std::string::npos;
+  };
+  viewer.pollUntil(reported);
   EXPECT_NE(viewer.allTexts().find(firstEnd), std::string::npos) << viewer.allTexts();
   EXPECT_NE(viewer.allTexts().find("closed the session after 20 frames"), std::string::npos)
       << viewer.allTexts();
