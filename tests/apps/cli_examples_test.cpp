@@ -123,6 +123,23 @@ TEST(CliExamples, InfoReportsTheEquationCounts) {
   const auto j = runProcess(BONDSIM_CLI, {"info", kModels + "rlc.bgm", "--json"});
   EXPECT_NE(j.output.find("\"differential_equations\": 2,"), std::string::npos) << j.output;
   EXPECT_NE(j.output.find("\"outputs\": [\"uC\", \"i\", \"q\"]"), std::string::npos) << j.output;
+  EXPECT_NE(j.output.find("\"time_signals\": 0,"), std::string::npos) << j.output;
+}
+
+TEST(CliExamples, InfoCountsTheIntegratorsOfTimeAlone) {
+  // the Robotino's reference heading integrates a function of t: apart from IDA
+  const auto r = runProcess(
+      BONDSIM_CLI, {"info", std::string(BONDSIM_SOURCE_DIR) + "/models/robotino/robotino.bgm"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("equations: 27 differential + 75 algebraic equations"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("time alone: 1 integrators whose input reads only t, integrated apart"),
+            std::string::npos)
+      << r.output;
+  const auto j = runProcess(
+      BONDSIM_CLI,
+      {"info", std::string(BONDSIM_SOURCE_DIR) + "/models/robotino/robotino.bgm", "--json"});
+  EXPECT_NE(j.output.find("\"time_signals\": 1,"), std::string::npos) << j.output;
 }
 
 TEST(CliExamples, PlotIsAPng) {

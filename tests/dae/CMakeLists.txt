@@ -11,6 +11,7 @@ bondsim_add_gtest(dae_tests
     ida_solver_roots_test.cpp
     ida_solver_options_test.cpp
     ida_solver_quadrature_test.cpp
+    time_signals_test.cpp
   LIBS bondsim::dae GTest::gmock
   LABELS unit)
 # the quadrature rule is a detail of the solver, tested on its own
@@ -28,6 +29,7 @@ bondsim_add_gtest(dae_compiler_tests
     compiler_signal_test.cpp
     compiler_partition_test.cpp
     compiler_tolerance_test.cpp
+    compiler_time_signal_test.cpp
     compiler_scaling_test.cpp
   LIBS bondsim::dae bondsim::expr bondsim::bondgraph
   LABELS unit)

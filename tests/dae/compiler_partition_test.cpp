@@ -62,8 +62,10 @@ bondgraph::Model freeRoller(double omega) {
 TEST(CompilerPartition, FreeTransformerSideIsSolvedAsZeroEffortAndItsFlowIsExplicit) {
   const CompiledModel model = compileModel(freeRoller(3.0));
   const ModelInfo info = model.info();
-  // IDA keeps only the two angles; the roller's flow is an explicit output
-  EXPECT_EQ(info.sizeReport, "2 differential + 0 algebraic equations");
+  // IDA keeps only the roller's turned angle (the arm's angle, an integral of time alone, is
+  // integrated apart); the roller's flow is an explicit output
+  EXPECT_EQ(info.sizeReport, "1 differential + 0 algebraic equations");
+  EXPECT_EQ(info.timeSignals, 1u);
   EXPECT_GE(info.explicitEquations, 1u);
   EXPECT_EQ(info.uncontrolledStates, 0u);
   EXPECT_EQ(jacobianMismatches(model, 0.2), "");

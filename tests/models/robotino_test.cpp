@@ -112,19 +112,20 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   std::printf("robotino: max |Xc - Xref| %.3g m, |Yc - Yref| %.3g m, |phi - phiref| %.3g rad\n", dx,
               dy, dphi);
   std::printf("robotino: max |phi - exact tangent angle| %.3g rad\n", dtangent);
-  // measured 9.18e-7 rad: the two headings and the chassis' rotational momentum carry their own
-  // tolerances (rtol = atol = 1e-9, 1e-8 in a run at 1e-6); with the run's, 2.02e-6
+  // measured 9.69e-7 rad: phiref is integrated apart from IDA (a function of time alone) and the
+  // chassis heading carries its own tolerances (rtol = atol = 1e-9 in a run at 1e-6); with the
+  // run's, 2.23e-6
   EXPECT_LE(dtangent, 1e-6);
   EXPECT_LE(dx, 2e-5);
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
   // the aim, reached with the paper's roller switch once its output-only part left the solve
-  // (measured 1.42e-6 m, 1.81e-6 m, 8.26e-7 rad)
+  // (measured 1.54e-6 m, 1.73e-6 m, 9.69e-7 rad)
   EXPECT_LE(dx, 2.5e-6);
   EXPECT_LE(dy, 2.5e-6);
   EXPECT_LE(dphi, 1e-6);
-  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 28 and 217, of
-  // 2929 steps; the tight heading tolerances cost most of them: 2 and 60 of 2786 without)
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 35 and 168, of
+  // 2953 steps; the tight heading tolerance costs most of them: 2 and 64 of 2787 without)
   const auto& stats = trace.result.run.statistics;
   std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
               stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
@@ -138,11 +139,13 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   const LoadedModel loaded = loadModel(fullModel());
   // the paper has 28 + 206 (models/robotino/README.md explains the difference)
   const dae::ModelInfo info = compileLoaded(loaded).info();
-  EXPECT_EQ(info.sizeReport, "28 differential + 75 algebraic equations");
+  // the reference heading, an integral of time alone, is integrated apart from IDA
+  EXPECT_EQ(info.sizeReport, "27 differential + 75 algebraic equations");
+  EXPECT_EQ(info.timeSignals, 1u);
   EXPECT_EQ(compileLoaded(loaded, false).info().sizeReport,
             "46 differential + 583 algebraic equations");
   // the roller switch of eqs. (10)-(11) only feeds the roller spins: evaluated, not an event;
-  // the 18 roller angles are quadratures, integrated apart from IDA's 28 states
+  // the 18 roller angles are quadratures, integrated apart from IDA's 27 states
   EXPECT_EQ(info.eventFunctions, 0u);
   EXPECT_EQ(info.explicitEquations, 39u);
   EXPECT_EQ(info.quadratures, 18u);

@@ -59,6 +59,7 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"uncontrolled_states\": " << info.uncontrolledStates << ",\n"
       << "  \"untested_algebraics\": " << info.untestedAlgebraics << ",\n"
       << "  \"quadratures\": " << info.quadratures << ",\n"
+      << "  \"time_signals\": " << info.timeSignals << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
@@ -96,6 +97,8 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << " of them quadratures)\n"
       << "error test: " << info.untestedAlgebraics
       << " algebraic unknowns with kinks left out (abs, sqrt, modes; see modelling-semantics)\n"
+      << "time alone: " << info.timeSignals
+      << " integrators whose input reads only t, integrated apart (Gauss-Kronrod)\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";

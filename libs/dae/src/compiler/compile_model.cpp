@@ -89,25 +89,71 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     if (!part.outputState[i]) continue;
     const std::size_t p = part.stateOfRate[i];
     if (sys.unknowns[reduced.unknowns[p]].errorControlled) continue;
-    const Expr r = explicitValue(direct[i]);
-    const std::string xdot = compiler::derivativeName(names[p]);
-    // the rate equation as built, x' - rate (or x' + (-rate) after simplification)
-    const bool sum = r.op() == expr::Op::Add || r.op() == expr::Op::Sub;
-    if (!sum || !r.arg(0).isVariable(xdot) || expr::dependsOn(r.arg(1), xdot)) continue;
-    quadrature.emplace(
-        p, std::make_pair(i, r.op() == expr::Op::Sub ? r.arg(1) : expr::simplify(-r.arg(1))));
+    const auto rate =
+        compiler::explicitRate(explicitValue(direct[i]), compiler::derivativeName(names[p]));
+    if (rate) quadrature.emplace(p, std::make_pair(i, *rate));
   }
   compiler::dropQuadraturesReadingOthers(quadrature, names);
   if (reduced.unknowns.size() - part.explicitCount == quadrature.size()) quadrature.clear();
 
+  // integrators whose rate reads time alone are known functions of t: integrated apart, to near
+  // rounding, and read by the equations like inputs (a reference heading, a ramp's integral)
+  std::map<std::size_t, std::pair<Expr, Expr>> signals;  // state -> (rate, rate with held modes)
+  {
+    std::map<std::string, std::size_t, std::less<>> stateOfDerivative;
+    for (std::size_t p = 0; p < states; ++p) {
+      stateOfDerivative.emplace(compiler::derivativeName(names[p]), p);
+    }
+    for (std::size_t i = 0; i < states && i < reduced.residuals.size(); ++i) {
+      if (!part.keptEquation[i]) continue;
+      const Expr r = explicitValue(direct[i]);
+      if ((r.op() != expr::Op::Add && r.op() != expr::Op::Sub) || !r.arg(0).isVariable()) continue;
+      const auto it = stateOfDerivative.find(r.arg(0).name());
+      if (it == stateOfDerivative.end()) continue;
+      const std::size_t p = it->second;
+      if (quadrature.count(p) || !sys.unknowns[reduced.unknowns[p]].errorControlled) continue;
+      if (i < part.outputState.size() && part.outputState[i] && part.stateOfRate[i] != p) continue;
+      const auto rate = compiler::explicitRate(r, it->first);
+      const Expr heldRow = part.outputState[i]
+                               ? expr::simplify(expr::substitute(lowered[i], part.explicitLowered))
+                               : lowered[i];
+      const auto held = compiler::explicitRate(heldRow, it->first);
+      if (!rate || !held || !compiler::readsTimeAlone(*rate)) continue;
+      signals.emplace(p, std::make_pair(*rate, *held));
+    }
+  }
+  if (reduced.unknowns.size() - part.explicitCount - quadrature.size() == signals.size()) {
+    signals.clear();  // IDA needs an unknown
+  }
+  std::set<std::size_t> signalRows;      // their rate equations
+  expr::Substitution signalDerivatives;  // x' -> its rate with held modes, for the other rows
+  for (std::size_t i = 0; i < states; ++i) {
+    const Expr r = explicitValue(direct[i]);
+    if ((r.op() != expr::Op::Add && r.op() != expr::Op::Sub) || !r.arg(0).isVariable()) continue;
+    for (const auto& [p, rates] : signals) {
+      if (!r.arg(0).isVariable(compiler::derivativeName(names[p]))) continue;
+      signalRows.insert(i);
+      signalDerivatives.emplace(compiler::derivativeName(names[p]), rates.second);
+    }
+  }
+  const auto withSignalRates = [&](const Expr& e) {
+    return signalDerivatives.empty() ? e : expr::simplify(expr::substitute(e, signalDerivatives));
+  };
+
   auto data = std::make_shared<CompiledData>();
   CompiledData& d = *data;
-  std::vector<Expr> residuals, quadratureRates;
+  std::vector<Expr> residuals, quadratureRates, signalRates;
   std::vector<compiler::Origin> keptOrigins;
   std::map<std::size_t, std::size_t> position;  // reduced unknown -> index in w
   for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
     if (part.explicitValues.count(names[p])) continue;
     const auto& u = sys.unknowns[reduced.unknowns[p]];
+    if (auto sig = signals.find(p); sig != signals.end()) {
+      d.signalNames.push_back(u.name);
+      d.signalInitial.push_back(u.initial);
+      signalRates.push_back(sig->second.first);
+      continue;
+    }
     if (auto q = quadrature.find(p); q != quadrature.end()) {
       d.quadratureNames.push_back(u.name);
       d.quadratureInitial.push_back(u.initial);
@@ -126,6 +172,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     if (!part.keptEquation[i]) continue;
     const bool output = i < states && part.outputState[i];
     if (output && quadrature.count(part.stateOfRate[i])) continue;
+    if (signalRows.count(i)) continue;
     const auto& eq = sys.equations[reduced.equations[i]];
     d.equationNames.push_back(eq.component + ": " + eq.what);
     keptOrigins.push_back(eq.origin);
@@ -133,12 +180,13 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     const bool untested =
         output && !sys.unknowns[reduced.unknowns[part.stateOfRate[i]]].errorControlled;
     if (untested) {
-      residuals.push_back(explicitValue(direct[i]));
+      residuals.push_back(withSignalRates(explicitValue(direct[i])));
       d.errorControlled[position.at(part.stateOfRate[i])] = false;
     } else if (output) {
-      residuals.push_back(expr::simplify(expr::substitute(lowered[i], part.explicitLowered)));
+      residuals.push_back(
+          withSignalRates(expr::simplify(expr::substitute(lowered[i], part.explicitLowered))));
     } else {
-      residuals.push_back(lowered[i]);
+      residuals.push_back(withSignalRates(lowered[i]));
     }
   }
   d.n = d.unknownNames.size();
@@ -178,7 +226,14 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   d.externalNames = sys.externals;
   d.quadratureBase = slots.size();
   for (const auto& q : d.quadratureNames) slots.add(q);
+  d.signalBase = slots.size();
+  for (const auto& x : d.signalNames) slots.add(x);
   d.slotCount = slots.size();
+  {
+    expr::SlotMap timeAlone;
+    timeAlone.add("t");
+    d.signalRates = expr::compile(signalRates, timeAlone);
+  }
 
   d.residual = expr::compile(residuals, slots);
   d.quadratureRates = expr::compile(quadratureRates, slots);
@@ -190,11 +245,19 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
       }
     }
     d.quadratureInputs.assign(read.begin(), read.end());
+    for (const Expr& rate : quadratureRates) {
+      for (const auto& x : d.signalNames) {
+        d.quadraturesReadSignals = d.quadraturesReadSignals || expr::dependsOn(rate, x);
+      }
+    }
   }
   compiler::compileJacobian(d, residuals, slots);
 
   // events still used by the residuals: root functions and their arguments
-  const std::vector<bool> used = compiler::eventsUsedBy(lowering.events(), residuals, reduce);
+  // a jump in an integrator's rate of time alone is a kink in what reads it: still an event
+  std::vector<Expr> usingEvents = residuals;
+  for (const auto& [p, rates] : signals) usingEvents.push_back(rates.second);
+  const std::vector<bool> used = compiler::eventsUsedBy(lowering.events(), usingEvents, reduce);
   std::vector<Expr> roots, arguments;
   for (std::size_t k = 0; k < lowering.events().size(); ++k) {
     if (!used[k]) continue;
@@ -204,10 +267,10 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
                         ev.band.empty() ? 0 : slots.at(ev.band), roots.size(), ev.roots,
                         arguments.size(), ev.text, ev.component});
     for (std::size_t r = 0; r < ev.roots; ++r) {
-      roots.push_back(reduce(lowering.roots()[ev.firstRoot + r]));
+      roots.push_back(withSignalRates(reduce(lowering.roots()[ev.firstRoot + r])));
     }
-    arguments.push_back(reduce(ev.a));
-    arguments.push_back(reduce(ev.b));
+    arguments.push_back(withSignalRates(reduce(ev.a)));
+    arguments.push_back(withSignalRates(reduce(ev.b)));
   }
   // abs stays exact; its kinks in F are roots at which the solver restarts
   for (const Expr& x : compiler::absArguments(residuals)) {
@@ -268,6 +331,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
             : expr::simplify(expr::substitute(reduce(lowering.lower(e)), part.explicitLowered));
     if (!untestedValues.empty())
       lowered = expr::simplify(expr::substitute(lowered, untestedValues));
+    lowered = withSignalRates(lowered);
     return unheld.empty() ? lowered : expr::simplify(expr::substitute(lowered, unheld));
   };
   std::vector<Expr> channelValues, outputValues;
@@ -293,6 +357,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.explicitEquations = part.explicitCount;
   info.quadratures = d.quadratureNames.size();
   info.uncontrolledStates = info.quadratures;
+  info.timeSignals = d.signalNames.size();
   for (std::size_t i = 0; i < d.n; ++i) {
     if (d.errorControlled[i]) continue;
     ++(i < d.states ? info.uncontrolledStates : info.untestedAlgebraics);

@@ -28,7 +28,7 @@ struct CompiledEvent {
 };
 
 /// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc,
-/// quadratures].
+/// quadratures, integrators of time alone].
 struct CompiledData {
   std::size_t n = 0;                           ///< unknowns N
   std::size_t states = 0;                      ///< differential unknowns (first in w)
@@ -50,6 +50,11 @@ struct CompiledData {
   std::vector<double> quadratureInitial;       ///< their start values
   expr::Program quadratureRates;               ///< their rates
   std::vector<std::size_t> quadratureInputs;   ///< unknowns whose w or w' the rates read
+  std::size_t signalBase = 0;                  ///< first slot of the integrators of time alone
+  std::vector<std::string> signalNames;        ///< integrators whose rate reads t alone
+  std::vector<double> signalInitial;           ///< their start values
+  expr::Program signalRates;                   ///< their rates g(t), over the one slot t
+  bool quadraturesReadSignals = false;         ///< the quadrature rates read one of them
   std::size_t slotCount = 0;                   ///< total slots
   expr::Program residual;                      ///< N outputs
   expr::Program jacobian;                      ///< pattern-order values of dF/dw + cj dF/dw'

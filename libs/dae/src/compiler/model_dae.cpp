@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "../number_format.h"
+#include "../time_signals.h"
 #include "algebraic_start.h"
 #include "compiled_data.h"
 #include "event_modes.h"
@@ -35,7 +36,18 @@ ModelDae::ModelDae(const CompiledModel& model)
     : model_(model), slots_(model.data().slotCount, 0.0) {
   scratch_.resize(std::max({model.data().arguments.outputCount(),
                             model.data().startValues.outputCount(), std::size_t{1}}));
+  const auto& d = model.data();
+  if (!d.signalNames.empty()) {
+    auto rates = [&d, ws = d.signalRates.makeWorkspace()](double t, std::span<double> out) mutable {
+      const double time[] = {t};
+      d.signalRates.evaluate(time, out, ws);
+    };
+    signals_ = std::make_unique<detail::TimeSignals>(
+        d.signalInitial, std::move(rates), [&d](std::size_t i) { return d.signalNames.at(i); });
+  }
 }
+
+ModelDae::~ModelDae() = default;
 
 std::size_t ModelDae::size() const {
   return model_.data().n;
@@ -70,7 +82,7 @@ void ModelDae::initialQuadratures(std::span<double> q) const {
 
 void ModelDae::quadratureRates(double t, std::span<const double> w, std::span<const double> wdot,
                                std::span<double> rates) const {
-  load(t, w, wdot);
+  load(t, w, wdot, model_.data().quadraturesReadSignals);
   run(model_.data().quadratureRates, Tape::kQuadratures, rates);
 }
 
@@ -103,11 +115,15 @@ void ModelDae::run(const expr::Program& program, Tape tape, std::span<double> ou
   program.evaluate(slots_, out, ws);
 }
 
-void ModelDae::load(double t, std::span<const double> w, std::span<const double> wdot) const {
+void ModelDae::load(double t, std::span<const double> w, std::span<const double> wdot,
+                    bool withSignals) const {
   const auto& d = model_.data();
   std::copy(w.begin(), w.end(), slots_.begin());
   std::copy(wdot.begin(), wdot.end(), slots_.begin() + static_cast<long>(d.n));
   slots_[d.timeSlot] = t;
+  if (signals_ && withSignals) {
+    signals_->valuesAt(t, std::span<double>(slots_.data() + d.signalBase, signals_->size()));
+  }
 }
 
 void ModelDae::sample(double t, std::span<const double> w, std::span<const double> wdot,
@@ -227,6 +243,7 @@ void ModelDae::initialValues(std::span<double> w, std::span<double> wdot) const 
   std::copy(d.quadratureInitial.begin(), d.quadratureInitial.end(),
             slots_.begin() + static_cast<long>(d.quadratureBase));
   slots_[d.timeSlot] = startTime_;
+  if (signals_) signals_->reset(startTime_);
   // states pinned by an algebraic equation start on it; then the discrete states
   for (int pass = 0; pass < 2; ++pass) {
     load(startTime_, w, wdot);

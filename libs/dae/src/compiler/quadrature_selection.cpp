@@ -1,10 +1,27 @@
 #include "quadrature_selection.h"
 
+#include <bondsim/expr/operators.h>
+#include <bondsim/expr/simplify.h>
 #include <bondsim/expr/substitute.h>
+
+#include <algorithm>
 
 #include <unordered_map>
 
 namespace bondsim::dae::compiler {
+
+std::optional<expr::Expr> explicitRate(const expr::Expr& row, const std::string& xdot) {
+  const bool sum = row.op() == expr::Op::Add || row.op() == expr::Op::Sub;
+  if (!sum || !row.arg(0).isVariable(xdot) || expr::dependsOn(row.arg(1), xdot)) {
+    return std::nullopt;
+  }
+  return row.op() == expr::Op::Sub ? row.arg(1) : expr::simplify(-row.arg(1));
+}
+
+bool readsTimeAlone(const expr::Expr& rate) {
+  const auto read = expr::freeVariables(rate);
+  return std::all_of(read.begin(), read.end(), [](const std::string& v) { return v == "t"; });
+}
 
 void dropQuadraturesReadingOthers(QuadratureCandidates& candidates,
                                   const std::vector<std::string>& names) {

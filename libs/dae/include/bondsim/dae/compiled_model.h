@@ -41,6 +41,7 @@ struct ModelInfo {
   std::size_t quadratures = 0;             ///< of those, integrated apart from IDA's unknowns
   std::size_t uncontrolledStates = 0;      ///< output-only states with jumping rates, no error test
   std::size_t untestedAlgebraics = 0;  ///< algebraic unknowns with kinks, out of the error test
+  std::size_t timeSignals = 0;  ///< integrators of time alone, integrated apart from IDA
   std::string sizeReport;                  ///< "n differential + m algebraic equations"
   std::string flatSizeReport;              ///< the same before elimination
   std::vector<StateInfo> states;           ///< the differential states

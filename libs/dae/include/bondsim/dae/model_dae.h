@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,10 @@ namespace bondsim::dae::compiler {
 struct SwitchSample;
 }
 
+namespace bondsim::dae::detail {
+class TimeSignals;
+}
+
 namespace bondsim::dae {
 
 /// The runtime half of a CompiledModel: a DaeSystem holding the discrete states of the events
@@ -26,6 +31,9 @@ class ModelDae : public DaeSystem {
  public:
   /// Runtime data for `model`, discrete states at their start values.
   explicit ModelDae(const CompiledModel& model);
+  ~ModelDae() override;
+  ModelDae(const ModelDae&) = delete;
+  ModelDae& operator=(const ModelDae&) = delete;
   /// Number of unknowns N.
   std::size_t size() const override;
   /// The first stateCount() unknowns are differential.
@@ -110,7 +118,8 @@ class ModelDae : public DaeSystem {
     kCount
   };
   void run(const expr::Program& program, Tape tape, std::span<double> out) const;
-  void load(double t, std::span<const double> w, std::span<const double> wdot) const;
+  void load(double t, std::span<const double> w, std::span<const double> wdot,
+            bool withSignals = true) const;
   void sample(double t, std::span<const double> w, std::span<const double> wdot,
               compiler::SwitchSample& s) const;
   bool settleModes(double t, std::span<double> w, std::span<double> wdot, bool start,
@@ -127,6 +136,7 @@ class ModelDae : public DaeSystem {
   int burst_ = 0;                  // events at one instant in a row
   double lastEventTime_ = -1e300;  // [s]
   bool inputChanged_ = false;
+  std::unique_ptr<detail::TimeSignals> signals_;  // integrators of time alone (null: none)
 };
 
 }  // namespace bondsim::dae
