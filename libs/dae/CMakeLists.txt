@@ -29,6 +29,8 @@ bondsim_add_library(dae
     src/compiler/structural_analysis.cpp
     src/compiler/error_control.cpp
     src/compiler/trivial_elimination.cpp
+    src/compiler/index_reduction.cpp
+    src/compiler/dummy_selection.cpp
     src/compiler/output_partition.cpp
     src/compiler/quadrature_selection.cpp
     src/compiler/compile_steps.cpp

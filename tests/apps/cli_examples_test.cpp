@@ -126,12 +126,35 @@ TEST(CliExamples, InfoReportsTheEquationCounts) {
   EXPECT_NE(j.output.find("\"time_signals\": 0,"), std::string::npos) << j.output;
 }
 
+TEST(CliExamples, InfoReportsTheIndexAndTheDifferentiatedEquations) {
+  const std::string gear =
+      std::string(BONDSIM_SOURCE_DIR) + "/models/examples/derivative_causality/rigid_gear.bgm";
+  const auto r = runProcess(BONDSIM_CLI, {"info", gear});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("index: 2 before reduction, 1 after; differentiated: Load: flow of p; "
+                          "dummy derivatives: der(Motor.p)"),
+            std::string::npos)
+      << r.output;
+  const auto j = runProcess(BONDSIM_CLI, {"info", gear, "--json"});
+  EXPECT_NE(j.output.find("\"structural_index\": 2,"), std::string::npos) << j.output;
+  EXPECT_NE(j.output.find("\"dummy_derivatives\": [\"Motor.p\"],"), std::string::npos) << j.output;
+  // without reduction the index-2 DAE is left as it is
+  const auto off = runProcess(BONDSIM_CLI, {"info", gear, "--no-index-reduction"});
+  EXPECT_NE(off.output.find("index: not analysed (--no-index-reduction)"), std::string::npos)
+      << off.output;
+  const auto rlc = runProcess(BONDSIM_CLI, {"info", kModels + "rlc.bgm"});
+  EXPECT_NE(rlc.output.find("index: 1 (no storage element in derivative causality)"),
+            std::string::npos)
+      << rlc.output;
+}
+
 TEST(CliExamples, InfoCountsTheIntegratorsOfTimeAlone) {
   // the Robotino's reference heading integrates a function of t: apart from IDA
   const auto r = runProcess(
       BONDSIM_CLI, {"info", std::string(BONDSIM_SOURCE_DIR) + "/models/robotino/robotino.bgm"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("equations: 27 differential + 75 algebraic equations"), std::string::npos)
+  EXPECT_NE(r.output.find("equations: 18 differential + 102 algebraic equations"),
+            std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("time alone: 1 integrators whose input reads only t, integrated apart"),
             std::string::npos)

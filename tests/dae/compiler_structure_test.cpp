@@ -52,8 +52,13 @@ TEST(CompilerStructure, SizeReportCountsDifferentialAndAlgebraicEquations) {
 TEST(CompilerStructure, DcMotorKeepsOnlyTheGearConstraint) {
   const CompiledModel model =
       compileModel(dcMotorGearLoad(12, 2, 0.5, 0.01, 0.002, 0.25, 0.4, 0.05));
-  EXPECT_EQ(model.sizeReport(), "2 differential + 3 algebraic equations");
+  // the gear ties the rotor to the load (index 2): the gear's flow relation is differentiated
+  // and the rotor's momentum, in derivative causality, follows the load's
+  EXPECT_EQ(model.sizeReport(), "1 differential + 5 algebraic equations");
   EXPECT_EQ(model.info().flatSizeReport, "2 differential + 25 algebraic equations");
+  EXPECT_EQ(model.info().structuralIndex, 2u);
+  EXPECT_EQ(model.info().dummyDerivatives, (std::vector<std::string>{"Rotor.p"}));
+  EXPECT_EQ(model.info().derivativeCausality, (std::vector<std::string>{"Rotor"}));
 }
 
 TEST(CompilerStructure, EliminationOnAndOffGiveTheSameResults) {
@@ -93,10 +98,10 @@ TEST(CompilerStructure, PatternIsFixedAndDifferentialMaskLeadsWithStates) {
   EXPECT_EQ(&system.jacobianPattern(), &system.jacobianPattern());
   EXPECT_EQ(system.jacobianPattern().nonZeros(), model.info().jacobianNonZeros);
   const std::vector<bool> mask = system.differentialMask();
-  EXPECT_EQ(mask, (std::vector<bool>{true, true, false, false, false}));
-  EXPECT_EQ(system.unknownName(0), "Rotor.p");
-  EXPECT_EQ(model.unknownComponent(0), "Rotor");
-  EXPECT_EQ(system.equationName(0), "Rotor: rate of p");
+  EXPECT_EQ(mask, (std::vector<bool>{true, false, false, false, false, false}));
+  EXPECT_EQ(system.unknownName(0), "Load.p");
+  EXPECT_EQ(model.unknownComponent(0), "Load");
+  EXPECT_EQ(system.equationName(0), "Load: rate of p");
 }
 
 TEST(CompilerStructure, DisplayChannelsAreNamedByDisplayAndPort) {

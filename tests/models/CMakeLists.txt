@@ -10,3 +10,9 @@ bondsim_add_gtest(hybrid_examples_test
   SOURCES hybrid_examples_test.cpp
   LIBS bondsim::dae bondsim::bondgraph
   LABELS unit)
+
+# the derivative-causality examples (models/examples/derivative_causality): index reduction
+bondsim_add_gtest(derivative_causality_examples_test
+  SOURCES derivative_causality_examples_test.cpp
+  LIBS bondsim::dae bondsim::bondgraph
+  LABELS unit)

@@ -89,8 +89,10 @@ std::filesystem::path fullModel() {
 TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   const LoadedModel loaded = loadModel(fullModel());
   const dae::CompiledModel model = compileLoaded(loaded);
+  // index 2 (rigidly tied inertias), reduced to 1 by the compiler; the derivative filters of the
+  // speed loops amplify the states' errors 1/Tf-fold into their rates, so the algebraic unknowns
+  // stay out of the error test (suppress-alg, as the model file says)
   dae::SolverOptions options = paperRunOptions();
-  // index 2 (rigidly tied inertias): the algebraic unknowns must stay out of the error test
   options.suppressAlgebraicErrorTest = true;
   const RunTrace trace = runTrace(model, options);
   ASSERT_EQ(trace.time.size(), 2501u);
@@ -112,20 +114,20 @@ TEST(RobotinoModel, FollowsTheRoseAtThePapersLevel) {
   std::printf("robotino: max |Xc - Xref| %.3g m, |Yc - Yref| %.3g m, |phi - phiref| %.3g rad\n", dx,
               dy, dphi);
   std::printf("robotino: max |phi - exact tangent angle| %.3g rad\n", dtangent);
-  // measured 9.69e-7 rad: phiref is integrated apart from IDA (a function of time alone) and the
-  // chassis heading carries its own tolerances (rtol = atol = 1e-9 in a run at 1e-6); with the
-  // run's, 2.23e-6
+  // measured 8.33e-7 rad: phiref is integrated apart from IDA (a function of time alone) and the
+  // chassis heading carries its own tolerances (rtol = atol = 1e-10 in a run at 1e-6); with the
+  // run's, 1.52e-6
   EXPECT_LE(dtangent, 1e-6);
   EXPECT_LE(dx, 2e-5);
   EXPECT_LE(dy, 2e-5);
   EXPECT_LE(dphi, 1e-5);
   // the aim, reached with the paper's roller switch once its output-only part left the solve
-  // (measured 1.54e-6 m, 1.73e-6 m, 9.69e-7 rad)
+  // (measured 1.36e-6 m, 1.91e-6 m, 8.33e-7 rad)
   EXPECT_LE(dx, 2.5e-6);
   EXPECT_LE(dy, 2.5e-6);
   EXPECT_LE(dphi, 1e-6);
-  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 35 and 168, of
-  // 2953 steps; the tight heading tolerance costs most of them: 2 and 64 of 2787 without)
+  // the roller switches (eqs. 10-11) cost no crowd of failed steps (measured: 47 and 93, of
+  // 3064 steps; the tight heading tolerance costs most of them: 2 and 58 of 2804 without)
   const auto& stats = trace.result.run.statistics;
   std::printf("robotino: %ld steps, %ld error-test failures, %ld convergence failures\n",
               stats.steps, stats.errorTestFailures, stats.nonlinearConvergenceFailures);
@@ -139,15 +141,24 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   const LoadedModel loaded = loadModel(fullModel());
   // the paper has 28 + 206 (models/robotino/README.md explains the difference)
   const dae::ModelInfo info = compileLoaded(loaded).info();
-  // the reference heading, an integral of time alone, is integrated apart from IDA
-  EXPECT_EQ(info.sizeReport, "27 differential + 75 algebraic equations");
+  // the reference heading, an integral of time alone, is integrated apart from IDA; the three
+  // rotors and the six wheel momenta are in derivative causality (index 2, reduced): 27 - 9
+  EXPECT_EQ(info.sizeReport, "18 differential + 102 algebraic equations");
+  EXPECT_EQ(info.flatSizeReport, "46 differential + 583 algebraic equations");
   EXPECT_EQ(info.timeSignals, 1u);
-  EXPECT_EQ(compileLoaded(loaded, false).info().sizeReport,
-            "46 differential + 583 algebraic equations");
+  EXPECT_EQ(info.structuralIndex, 2u);
+  EXPECT_EQ(info.differentiatedEquations.size(), 24u);
+  EXPECT_EQ(info.dummyDerivatives,
+            (std::vector<std::string>{
+                "Chassis.Driver1.Jm_.p", "Chassis.Driver2.Jm_.p", "Chassis.Driver3.Jm_.p",
+                "Wheel1.RotDynamics.LX.p", "Wheel1.RotDynamics.LY.p", "Wheel2.RotDynamics.LX.p",
+                "Wheel2.RotDynamics.LY.p", "Wheel3.RotDynamics.LX.p", "Wheel3.RotDynamics.LY.p"}));
+  EXPECT_EQ(compileLoaded(loaded, false).info().structuralIndex, 2u);
   // the roller switch of eqs. (10)-(11) only feeds the roller spins: evaluated, not an event;
-  // the 18 roller angles are quadratures, integrated apart from IDA's 27 states
+  // the 18 roller angles are quadratures, integrated apart from IDA's 18 states; the wheel
+  // momenta in derivative causality become explicit outputs of their constraint
   EXPECT_EQ(info.eventFunctions, 0u);
-  EXPECT_EQ(info.explicitEquations, 39u);
+  EXPECT_EQ(info.explicitEquations, 45u);
   EXPECT_EQ(info.quadratures, 18u);
   EXPECT_EQ(info.uncontrolledStates, 18u);
   EXPECT_EQ(info.states.size(), 46u);

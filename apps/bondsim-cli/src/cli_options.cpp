@@ -40,6 +40,7 @@ std::string usageText() {
          "                         difference quotients (for benchmarking)\n"
          "  --suppress-alg         no error test on algebraic unknowns (index-2 models)\n"
          "  --no-eliminate         keep trivial equations (alias removal off)\n"
+         "  --no-index-reduction   leave an index-2 DAE as it is (with --suppress-alg)\n"
          "  --event-rows           also a row just before and one just after each event\n"
          "  --allow-nonfinite      run on through NaN and inf in states and rows (by default\n"
          "                         the run stops there, naming the value and the time)\n"

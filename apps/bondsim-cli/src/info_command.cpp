@@ -60,6 +60,9 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"untested_algebraics\": " << info.untestedAlgebraics << ",\n"
       << "  \"quadratures\": " << info.quadratures << ",\n"
       << "  \"time_signals\": " << info.timeSignals << ",\n"
+      << "  \"structural_index\": " << info.structuralIndex << ",\n"
+      << "  \"differentiated_equations\": " << jsonList(info.differentiatedEquations) << ",\n"
+      << "  \"dummy_derivatives\": " << jsonList(info.dummyDerivatives) << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
@@ -85,6 +88,22 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
   out << "\n  ]\n}\n";
 }
 
+// "1" or "2 before reduction; differentiated: ...; dummy derivatives: der(x) (component)"
+std::string indexReport(const dae::ModelInfo& info) {
+  if (info.structuralIndex == 0) return "not analysed (--no-index-reduction)";
+  if (info.structuralIndex < 2) return "1 (no storage element in derivative causality)";
+  std::string text =
+      std::to_string(info.structuralIndex) + " before reduction, 1 after; differentiated:";
+  for (std::size_t i = 0; i < info.differentiatedEquations.size(); ++i) {
+    text += (i ? ", " : " ") + info.differentiatedEquations[i];
+  }
+  text += "; dummy derivatives:";
+  for (std::size_t i = 0; i < info.dummyDerivatives.size(); ++i) {
+    text += (i ? ", der(" : " der(") + info.dummyDerivatives[i] + ")";
+  }
+  return text;
+}
+
 void printText(const std::string& name, const dae::ModelInfo& info, std::ostream& out) {
   out << "model: " << name << "\n"
       << "equations: " << info.sizeReport << "\n"
@@ -99,6 +118,7 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << " algebraic unknowns with kinks left out (abs, sqrt, modes; see modelling-semantics)\n"
       << "time alone: " << info.timeSignals
       << " integrators whose input reads only t, integrated apart (Gauss-Kronrod)\n"
+      << "index: " << indexReport(info) << "\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";
@@ -126,6 +146,7 @@ int runInfo(const RunOptions& options, std::ostream& out, std::ostream& err) {
     const LoadedModel loaded = loadModel(options.model);
     dae::CompileOptions compile;
     compile.eliminateTrivialEquations = options.eliminate;
+    compile.reduceIndex = options.reduceIndex;
     compile.parameterOverrides = options.overrides;
     const dae::CompiledModel compiled = compileLoaded(loaded, compile);
     const dae::ModelInfo info = compiled.info();

@@ -46,6 +46,7 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     const LoadedModel loaded = loadModel(options.model);
     dae::CompileOptions compile;
     compile.eliminateTrivialEquations = options.eliminate;
+    compile.reduceIndex = options.reduceIndex;
     compile.parameterOverrides = options.overrides;
     const dae::CompiledModel compiled = compileLoaded(loaded, compile);
     dae::SolverOptions solver = solverOptions(loaded.model, options);

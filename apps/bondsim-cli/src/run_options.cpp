@@ -60,6 +60,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       out.overrides[text.substr(0, eq)] = *v;
     } else if (a == "--no-eliminate") {
       out.eliminate = false;
+    } else if (a == "--no-index-reduction") {
+      out.reduceIndex = false;
     } else if (a == "--json" && !run) {
       out.json = true;
     } else if (run && a == "--t-end") {

@@ -22,6 +22,7 @@ struct RunOptions {
   bool eventRows = false;                   ///< --event-rows: a row before and after each event
   bool allowNonfinite = false;              ///< --allow-nonfinite: run on through NaN and inf
   bool eliminate = true;                    ///< --no-eliminate turns trivial-equation removal off
+  bool reduceIndex = true;                  ///< --no-index-reduction leaves an index-2 DAE as it is
   std::string csv;                          ///< --out FILE
   std::string plot;                         ///< --plot FILE
   std::vector<std::string> plotXY;          ///< --plot-xy X:Y[,X:Y...] pairs for --plot

@@ -17,6 +17,7 @@
 #include "compiled_data.h"
 #include "error_control.h"
 #include "flattener.h"
+#include "index_reduction.h"
 #include "output_partition.h"
 #include "quadrature_selection.h"
 #include "trivial_elimination.h"
@@ -46,7 +47,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     for (const auto& u : sys.unknowns) unknownNames.push_back(u.name);
     compiler::checkStructure(compiler::incidence(residuals, eqNames, unknownNames), model, origins);
   }
-  const compiler::ReducedSystem reduced =
+  compiler::ReducedSystem reduced =
       compiler::eliminateTrivialEquations(sys, options.eliminateTrivialEquations);
   const expr::Substitution derivatives = compiler::resolveDerivatives(sys, model);
   compiler::carryStartGuesses(sys, reduced);
@@ -70,11 +71,20 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   const auto unlower = [&](const Expr& e) {
     return directEvents.empty() ? e : expr::simplify(expr::substitute(e, directEvents));
   };
-  for (const Expr& r : lowered) direct.push_back(unlower(r));
   for (std::size_t j : reduced.unknowns) {
     names.push_back(sys.unknowns[j].name);
     if (sys.unknowns[j].differential) ++states;
   }
+  const std::size_t flatStates = states, flatEquations = sys.equations.size();
+  std::vector<StateInfo> modelStates;  // every state, those index reduction demotes included
+  for (std::size_t p = 0; p < states; ++p) {
+    const auto& u = sys.unknowns[reduced.unknowns[p]];
+    modelStates.push_back({u.name, u.component, u.initial});
+  }
+  // storage in derivative causality: differentiate the hidden constraints (index 2 to 1)
+  const compiler::IndexReduction indexReduction =
+      compiler::reduceIndex(sys, reduced, lowered, names, states, unlower, options.reduceIndex);
+  for (const Expr& r : lowered) direct.push_back(unlower(r));
   // what only feeds outputs leaves the simultaneous solve
   const compiler::OutputPartition part =
       compiler::partitionOutputs(names, states, direct, lowered, options.partitionOutputs);
@@ -364,13 +374,14 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   info.sizeReport = std::to_string(d.states) + " differential + " + std::to_string(d.n - d.states) +
                     " algebraic equations";
-  info.flatSizeReport = std::to_string(states) + " differential + " +
-                        std::to_string(sys.equations.size() - states) + " algebraic equations";
+  info.flatSizeReport = std::to_string(flatStates) + " differential + " +
+                        std::to_string(flatEquations - flatStates) + " algebraic equations";
+  info.structuralIndex = indexReduction.index;
+  info.differentiatedEquations = indexReduction.differentiated;
+  info.dummyDerivatives = indexReduction.dummyStates;
+  info.derivativeCausality = indexReduction.dummyComponents;
   // every state of the model, quadratures included, in model order
-  for (std::size_t p = 0; p < states; ++p) {
-    const auto& u = sys.unknowns[reduced.unknowns[p]];
-    info.states.push_back({u.name, u.component, u.initial});
-  }
+  info.states = std::move(modelStates);
   for (std::size_t p = 0; p < reduced.unknowns.size(); ++p) {
     const auto& u = sys.unknowns[reduced.unknowns[p]];
     if (u.guessed && position.count(p))

@@ -34,7 +34,7 @@ bool hasKinks(const Expr& e, const std::set<std::string>& switchedSlots) {
     stack.pop_back();
     if (x.isVariable() && switchedSlots.count(x.name())) return true;
     if (x.args().empty() || !seen.insert(x.id()).second) continue;
-    if (x.op() == Op::Abs || x.op() == Op::Sqrt) return true;
+    if (x.op() == Op::Abs) return true;
     for (const Expr& a : x.args()) stack.push_back(a);
   }
   return false;

@@ -45,9 +45,12 @@ struct DiscreteEvent {
   std::size_t roots;      ///< number of root functions (2 each)
 };
 
-/// True if e holds an operation whose derivative jumps or is unbounded: abs, sqrt, or one of
+/// True if e holds an operation whose derivative jumps or is unbounded: abs, or one of
 /// `switchedSlots` (the held values of events whose switching functions read unknowns; a mode
-/// switched by time alone is smooth in the unknowns and does not count).
+/// switched by time alone is smooth in the unknowns and does not count). A square root counts
+/// only through these: its argument reaches zero where the law is written to cross it
+/// (sqrt(abs(e)), e >= 0 ? sqrt(e) : -sqrt(-e)); a plain sqrt(a) whose a stays positive (a
+/// slider-crank's rod, sqrt(L^2 - r^2 sin(theta)^2)) is smooth.
 bool hasKinks(const expr::Expr& e, const std::set<std::string>& switchedSlots);
 
 /// The distinct non-constant arguments x of abs(x) in `residuals` (each a kink root).

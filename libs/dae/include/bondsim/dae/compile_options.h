@@ -22,6 +22,9 @@ struct CompileOptions {
   /// linear equation gives and nothing else uses become explicit; states only outputs use
   /// stay in IDA, without error control when their rate jumps.
   bool partitionOutputs = true;
+  /// Reduce a structural index of 2 (storage elements in derivative causality) to 1 by
+  /// differentiating the hidden constraints, with dummy derivatives (docs/modelling-semantics.md).
+  bool reduceIndex = true;
   /// Parameter overrides (`--set NAME=VALUE`): a top-document name such as "m", or a dotted
   /// path such as "Chassis.m" for a parameter inside component Chassis. Unknown names are errors.
   std::map<std::string, double> parameterOverrides;
