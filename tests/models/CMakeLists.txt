@@ -7,12 +7,12 @@ bondsim_add_gtest(robotino_model_test
 
 # the hybrid examples (models/examples/hybrid) against closed forms and independent references
 bondsim_add_gtest(hybrid_examples_test
-  SOURCES hybrid_examples_test.cpp
+  SOURCES hybrid_examples_test.cpp example_run.cpp
   LIBS bondsim::dae bondsim::bondgraph
   LABELS unit)
 
 # the derivative-causality examples (models/examples/derivative_causality): index reduction
 bondsim_add_gtest(derivative_causality_examples_test
-  SOURCES derivative_causality_examples_test.cpp
+  SOURCES derivative_causality_examples_test.cpp example_run.cpp
   LIBS bondsim::dae bondsim::bondgraph
   LABELS unit)

@@ -16,101 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "example_run.h"
+
 namespace bondsim::models::test {
 namespace {
-
-/// Every output row of one run of an example.
-struct ExampleRun {
-  std::vector<std::string> names;
-  std::vector<double> time;
-  std::vector<std::vector<double>> outputs;
-  dae::SimulationResult result;
-  double rtol = 0.0;
-
-  std::vector<double> column(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(it, names.end()) << name;
-    std::vector<double> out;
-    if (it == names.end()) return out;
-    const auto k = static_cast<std::size_t>(it - names.begin());
-    for (const auto& row : outputs) out.push_back(row[k]);
-    return out;
-  }
-};
-
-ExampleRun runExample(const std::string& file, bool eliminate) {
-  const bondgraph::Model model =
-      bondgraph::readModelFile(std::string(BONDSIM_SOURCE_DIR) + "/models/examples/hybrid/" + file);
-  dae::CompileOptions compile;
-  compile.eliminateTrivialEquations = eliminate;
-  const dae::CompiledModel compiled = dae::compileModel(model, compile);
-  ExampleRun run;
-  run.names = compiled.outputNames();
-  const dae::SolverOptions options = dae::solverOptionsFor(model);
-  run.rtol = options.relativeTolerance;
-  run.result = dae::simulate(compiled, options, [&](const dae::OutputRow& row) {
-    run.time.push_back(row.time);
-    run.outputs.push_back(row.outputs);
-    return true;
-  });
-  return run;
-}
-
-/// Checks column `name` against `exact` at every row, within 10 rtol of `range`.
-void expectFollows(const ExampleRun& run, const std::string& name,
-                   const std::function<double(double)>& exact, double range) {
-  const std::vector<double> y = run.column(name);
-  ASSERT_EQ(y.size(), run.time.size());
-  const double tolerance = 10 * run.rtol * range;
-  double worst = 0.0;
-  double at = 0.0, value = 0.0, expected = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double error = std::abs(y[i] - exact(run.time[i]));
-    if (!(error <= worst)) {
-      worst = error;
-      at = run.time[i];
-      value = y[i];
-      expected = exact(run.time[i]);
-    }
-  }
-  EXPECT_LE(worst, tolerance) << name << ": worst error at t = " << at << ": " << value << " where "
-                              << expected << " is exact";
-  std::printf("  %-8s worst error %.3g (bound %.3g) at t = %.6g\n", name.c_str(), worst, tolerance,
-              at);
-}
-
-/// Classical RK4 of x' = f(t, x) from 0 with step h, sampled at `times`.
-template <std::size_t N>
-std::vector<std::array<double, N>> rk4(
-    const std::function<std::array<double, N>(double, const std::array<double, N>&)>& f,
-    std::array<double, N> x, double h, const std::vector<double>& times) {
-  std::vector<std::array<double, N>> out;
-  double t = 0.0;
-  const auto axpy = [](const std::array<double, N>& a, double s, const std::array<double, N>& b) {
-    std::array<double, N> r{};
-    for (std::size_t i = 0; i < N; ++i) r[i] = a[i] + s * b[i];
-    return r;
-  };
-  for (double target : times) {
-    while (t < target - 1e-12) {
-      const double step = std::min(h, target - t);
-      const auto k1 = f(t, x);
-      const auto k2 = f(t + step / 2, axpy(x, step / 2, k1));
-      const auto k3 = f(t + step / 2, axpy(x, step / 2, k2));
-      const auto k4 = f(t + step, axpy(x, step, k3));
-      for (std::size_t i = 0; i < N; ++i)
-        x[i] += step / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-      t += step;
-    }
-    out.push_back(x);
-  }
-  return out;
-}
 
 class HybridExample : public ::testing::TestWithParam<bool> {};
 
 TEST_P(HybridExample, StepsAlreadyOnAtZeroChargeEveryCircuit) {
-  const ExampleRun run = runExample("steps_at_zero.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/steps_at_zero.bgm", GetParam());
   const double u0 = 10.0;
   for (const char* k : {"1", "2", "3"}) {
     expectFollows(
@@ -125,7 +39,7 @@ TEST_P(HybridExample, StepsAlreadyOnAtZeroChargeEveryCircuit) {
 }
 
 TEST_P(HybridExample, QuadraticDragFromRestAndThroughTheTurningPoint) {
-  const ExampleRun run = runExample("quadratic_drag.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/quadratic_drag.bgm", GetParam());
   const double m = 1, g = 9.81, cd = 0.5, v0 = 10;
   const double vt = std::sqrt(m * g / cd);
   const double t1 = vt / g * std::atan(v0 / vt);
@@ -144,7 +58,7 @@ TEST_P(HybridExample, QuadraticDragFromRestAndThroughTheTurningPoint) {
 // without elimination the orifice flow's aliases at the junctions leave the error test too: at
 // the crossing the flow has an unbounded slope in time
 TEST_P(HybridExample, TwoTanksWhoseLevelsCrossInBothWritings) {
-  const ExampleRun run = runExample("two_tanks.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/two_tanks.bgm", GetParam());
   const double cv = 1, cv2 = 0.5, qin = 1, area = 1;
   const auto orifice = [](double c, double e) {
     return c * (e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0)) * std::sqrt(std::abs(e));
@@ -187,7 +101,7 @@ TEST_P(HybridExample, TwoTanksWhoseLevelsCrossInBothWritings) {
 }
 
 TEST_P(HybridExample, ValvesInSeriesFillTheTank) {
-  const ExampleRun run = runExample("valves_in_series.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/valves_in_series.bgm", GetParam());
   const double p0 = 4, ca = 1, cb = 2, ct = 1;
   const double ceq = ca * cb / std::sqrt(ca * ca + cb * cb);
   const auto root = [&](double t) { return std::sqrt(p0) - ceq * t / (2 * ct); };
@@ -250,7 +164,7 @@ std::vector<double> rectifierReference(const std::vector<double>& times) {
 }
 
 TEST_P(HybridExample, HalfWaveRectifierFollowsThePiecewiseExactSolution) {
-  const ExampleRun run = runExample("half_wave_rectifier.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/half_wave_rectifier.bgm", GetParam());
   const std::vector<double> reference = rectifierReference(run.time);
   const auto at = [&](double t) {
     const auto i = static_cast<std::size_t>(
@@ -264,7 +178,7 @@ TEST_P(HybridExample, HalfWaveRectifierFollowsThePiecewiseExactSolution) {
 }
 
 TEST_P(HybridExample, CoulombFrictionSticksWithoutChattering) {
-  const ExampleRun run = runExample("coulomb_friction.bgm", GetParam());
+  const ExampleRun run = runExample("hybrid/coulomb_friction.bgm", GetParam());
   const double m = 2, fc = 4, v0 = 1.5;
   const double ts = m * v0 / fc;
   expectFollows(
