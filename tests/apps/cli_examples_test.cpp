@@ -132,12 +132,13 @@ TEST(CliExamples, InfoReportsTheIndexAndTheDifferentiatedEquations) {
   const auto r = runProcess(BONDSIM_CLI, {"info", gear});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("index: 2 before reduction, 1 after; differentiated: Load: flow of p; "
-                          "dummy derivatives: der(Motor.p)"),
+                          "dummy derivatives: der(Motor.p); in derivative causality: Motor"),
             std::string::npos)
       << r.output;
   const auto j = runProcess(BONDSIM_CLI, {"info", gear, "--json"});
   EXPECT_NE(j.output.find("\"structural_index\": 2,"), std::string::npos) << j.output;
   EXPECT_NE(j.output.find("\"dummy_derivatives\": [\"Motor.p\"],"), std::string::npos) << j.output;
+  EXPECT_NE(j.output.find("\"derivative_causality\": [\"Motor\"],"), std::string::npos) << j.output;
   // without reduction the index-2 DAE is left as it is
   const auto off = runProcess(BONDSIM_CLI, {"info", gear, "--no-index-reduction"});
   EXPECT_NE(off.output.find("index: not analysed (--no-index-reduction)"), std::string::npos)

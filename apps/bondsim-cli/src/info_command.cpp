@@ -63,6 +63,7 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"structural_index\": " << info.structuralIndex << ",\n"
       << "  \"differentiated_equations\": " << jsonList(info.differentiatedEquations) << ",\n"
       << "  \"dummy_derivatives\": " << jsonList(info.dummyDerivatives) << ",\n"
+      << "  \"derivative_causality\": " << jsonList(info.derivativeCausality) << ",\n"
       << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
@@ -100,6 +101,10 @@ std::string indexReport(const dae::ModelInfo& info) {
   text += "; dummy derivatives:";
   for (std::size_t i = 0; i < info.dummyDerivatives.size(); ++i) {
     text += (i ? ", der(" : " der(") + info.dummyDerivatives[i] + ")";
+  }
+  text += "; in derivative causality:";
+  for (std::size_t i = 0; i < info.derivativeCausality.size(); ++i) {
+    text += (i ? ", " : " ") + info.derivativeCausality[i];
   }
   return text;
 }
