@@ -12,9 +12,10 @@ add_library(bondsim_cli_app STATIC
   src/sweep_options.cpp
   src/sweep_command.cpp
   src/run_metric.cpp
-  src/collect_command.cpp)
+  src/collect_command.cpp
+  src/arrange_command.cpp)
 target_include_directories(bondsim_cli_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::ipc bondsim::coupling bondsim::ui
+target_link_libraries(bondsim_cli_app PUBLIC bondsim::dae bondsim::bondgraph bondsim::diagram bondsim::ipc bondsim::coupling bondsim::ui
   bondsim::files bondsim::expr Qt6::Gui)
 target_compile_definitions(bondsim_cli_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}")
 # bondgraph has members named like the Qt keywords (signals)

@@ -1,11 +1,11 @@
 # bondsim: the modeller. The window classes live in a library the tests link.
 set(CMAKE_AUTOMOC ON)
 add_library(bondsim_modeller_app STATIC
+  src/arrange_edit.cpp
   src/build_panel.cpp
   src/component_factory.cpp
   src/component_item.cpp
   src/connection_item.cpp
-  src/diagram_geometry.cpp
   src/diagram_scene.cpp
   src/diagram_view.cpp
   src/document_path.cpp
@@ -27,7 +27,7 @@ add_library(bondsim_modeller_app STATIC
   src/simulation_worker.cpp
   src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::dae
+target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::diagram bondsim::dae
   bondsim::expr bondsim::coupling bondsim::ui)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)

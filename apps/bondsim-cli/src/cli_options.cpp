@@ -1,5 +1,6 @@
 #include "cli_options.h"
 
+#include "arrange_command.h"
 #include "collect_command.h"
 #include "info_command.h"
 #include "run_command.h"
@@ -27,7 +28,10 @@ std::string usageText() {
          "      finish an interrupted sweep: only the runs that did not finish\n"
          "  collect DIR --metric AGG(EXPR) ... [--out FILE.csv] [--plot FILE.png]\n"
          "      one CSV row per run (id, parameters, metrics) and a scatter plot; AGG is max,\n"
-         "      min, mean, rms, final, initial or integral of EXPR over the run's rows\n\n"
+         "      min, mean, rms, final, initial or integral of EXPR over the run's rows\n"
+         "  arrange FILE...\n"
+         "      lay out every document of each model (.bgm) or library component (.bgc) with\n"
+         "      Graphviz, as the modeller's Model > Arrange does, and write the file back\n\n"
          "Options of run:\n"
          "  --t-end T              end time [s] (default: the model's)\n"
          "  --output-interval H    output every H seconds\n"
@@ -103,6 +107,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     }
     return first == "sweep" ? runSweep(sweep, out, err) : runCollect(collect, out, err);
   }
+  if (first == "arrange")
+    return runArrange(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
   err << "bondsim-cli: unknown command '" << first << "' (see --help)\n";
   return 2;
 }

@@ -1,5 +1,6 @@
 #include "component_item.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 #include <cmath>
@@ -13,6 +14,20 @@ namespace {
 
 QPointF toQt(bondgraph::Point p) {
   return {p.x, p.y};
+}
+
+QRectF toQt(const diagram::Rect& r) {
+  return {r.left, r.top, r.right - r.left, r.bottom - r.top};
+}
+
+QFont labelFont(double points) {
+  QFont font;
+  font.setPointSizeF(points);
+  return font;
+}
+
+double textWidth(const QString& text, double points) {
+  return QFontMetricsF(labelFont(points)).horizontalAdvance(text) + 2.0;
 }
 
 QString symbolText(const bondgraph::Component& c) {
@@ -35,6 +50,8 @@ QString symbolText(const bondgraph::Component& c) {
       return "x-y";
     case ElementKind::Word:
       return QString::fromStdString(c.name);
+    case ElementKind::Function:
+      return "f(u)";
     default:
       return QString::fromLatin1(bondgraph::kindName(c.kind).data());
   }
@@ -61,7 +78,7 @@ void drawArrowHead(QPainter* painter, QPointF tip, QPointF dir, bool half, doubl
 ComponentItem::ComponentItem(const bondgraph::Component& component,
                              std::vector<bondgraph::Port> ports)
     : name_(component.name),
-      ports_(std::move(ports)),
+      ports_(diagram::drawnPorts(component.kind, std::move(ports))),
       size_(symbolSize(component, ports_)),
       placed_(toQt(component.placement.position)) {
   copy_.name = component.name;
@@ -76,11 +93,36 @@ ComponentItem::ComponentItem(const bondgraph::Component& component,
       component.name + " (" + std::string(bondgraph::kindName(component.kind)) +
       (component.reference.empty() ? "" : ", " + component.reference) + ")"));
   setZValue(1);
+  if (diagram::hasNameLabel(copy_)) {
+    const QString text = QString::fromStdString(name_);
+    labels_.push_back(
+        {toQt(diagram::nameLabelBox(copy_, size_, textWidth(text, diagram::kNameLabelPoints))),
+         text, diagram::kNameLabelPoints, ""});
+  }
+  for (const auto& p : ports_) {
+    const QString text = QString::fromStdString(p.spec.name);
+    const QRectF box = toQt(diagram::portLabelBox(portAnchor(copy_, p, size_),
+                                                  textWidth(text, diagram::kPortLabelPoints)));
+    labels_.push_back({box, text, diagram::kPortLabelPoints, p.spec.name});
+  }
+}
+
+QRectF ComponentItem::bodyRect() const {
+  return mapRectToScene(toQt(diagram::bodyBox(copy_, size_)));
+}
+
+std::vector<QRectF> ComponentItem::labelRects() const {
+  std::vector<QRectF> rects;
+  for (const auto& l : labels_)
+    if (l.port.empty() || diagram::hasPortLabels(copy_)) rects.push_back(mapRectToScene(l.box));
+  return rects;
 }
 
 QRectF ComponentItem::boundingRect() const {
   const double r = std::max(size_.width, size_.height) / 2 + 14;
-  return {-r, -r - 14, 2 * r, 2 * r + 28};
+  QRectF box(-r, -r - 14, 2 * r, 2 * r + 28);
+  for (const auto& l : labels_) box |= l.box.adjusted(-1, -1, 1, 1);
+  return box;
 }
 
 std::optional<std::string> ComponentItem::portAt(QPointF scenePos, double radius) const {
@@ -134,15 +176,6 @@ void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
   font.setBold(!boxed);
   painter->setFont(font);
   painter->drawText(body.boundingRect(), Qt::AlignCenter, symbolText(copy_));
-  if (!boxed || bondgraph::isSignalBlock(copy_.kind)) {
-    // element and block names go under the symbol
-    font.setPointSizeF(8.0);
-    font.setBold(false);
-    painter->setFont(font);
-    const QRectF box = body.boundingRect();
-    painter->drawText(QRectF(box.left() - 30, box.bottom() + 1, box.width() + 60, 14),
-                      Qt::AlignHCenter | Qt::AlignTop, QString::fromStdString(name_));
-  }
   // the ports: half arrows for power, full arrows for signals, pointing the way of power or signal
   for (const auto& p : ports_) {
     const PortAnchor a = portAnchor(copy_, p, size_);
@@ -158,12 +191,14 @@ void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
       drawArrowHead(painter, at, -out, power, 7);
     else
       drawArrowHead(painter, stub, out, power, 7);
-    if (copy_.kind == ElementKind::Word || hot) {
-      font.setPointSizeF(7.0);
-      painter->setFont(font);
-      painter->drawText(QRectF(stub.x() - 20, stub.y() - 12, 40, 11), Qt::AlignCenter,
-                        QString::fromStdString(p.spec.name));
-    }
+  }
+  // the names under elements and blocks, the port labels of word models (and a marked port's)
+  for (const auto& l : labels_) {
+    if (!l.port.empty() && !diagram::hasPortLabels(copy_) && l.port != highlighted_) continue;
+    const bool hot = !l.port.empty() && l.port == highlighted_;
+    painter->setPen(hot ? QColor(220, 30, 30) : ink);
+    painter->setFont(labelFont(l.points));
+    painter->drawText(l.box, Qt::AlignCenter, l.text);
   }
 }
 

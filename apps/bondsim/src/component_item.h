@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QFont>
 #include <QGraphicsItem>
 #include <optional>
 #include <string>
@@ -30,6 +31,11 @@ class ComponentItem : public QGraphicsItem {
   const std::string& highlightedPort() const { return highlighted_; }
   /// The centre where the component was placed (before a drag).
   QPointF placedAt() const { return placed_; }
+  /// The symbol's outline in scene coordinates (turned like the placement).
+  QRectF bodyRect() const;
+  /// The boxes of the texts drawn beside the symbol (its name, its port labels), scene
+  /// coordinates, each as wide as its text in the font it is drawn with.
+  std::vector<QRectF> labelRects() const;
   /// The outline, canvas units around the centre.
   QRectF boundingRect() const override;
   /// Draws the symbol and ports.
@@ -42,6 +48,13 @@ class ComponentItem : public QGraphicsItem {
   SymbolSize size_;
   QPointF placed_;
   std::string highlighted_;
+  struct Label {
+    QRectF box;        ///< item coordinates
+    QString text;      ///< what it says
+    double points;     ///< font size
+    std::string port;  ///< the port it names ("" for the component's name)
+  };
+  std::vector<Label> labels_;
 };
 
 /// Draws a half arrow (power) or a full arrow (signal) whose tip is at `tip`, pointing along `dir`.

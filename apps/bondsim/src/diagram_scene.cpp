@@ -5,14 +5,31 @@
 #include <QGraphicsView>
 #include <QPainter>
 #include <QTimer>
+#include <algorithm>
 #include <cmath>
 
 #include "component_item.h"
 #include "connection_item.h"
+#include "diagram_geometry.h"
 #include "document_port_item.h"
 #include "model_document.h"
 
 namespace bondsim::modeller {
+
+namespace {
+
+// the outward direction of the boundary side nearest to a document port (its stored side
+// when the port lies inside, away from the boundary)
+bondgraph::Point boundarySide(const QRectF& frame, const bondgraph::DocumentPort& port) {
+  const double x = port.position.x, y = port.position.y;
+  const double d[4] = {std::abs(x - frame.left()), std::abs(frame.right() - x),
+                       std::abs(y - frame.top()), std::abs(frame.bottom() - y)};
+  const bondgraph::Point out[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  const int best = static_cast<int>(std::min_element(d, d + 4) - d);
+  return d[best] < 2.0 ? out[best] : documentPortOutward(port);
+}
+
+}  // namespace
 
 DiagramScene::DiagramScene(ModelDocument* doc, DocumentPath path, QObject* parent)
     : QGraphicsScene(parent), doc_(doc), path_(std::move(path)) {
@@ -61,7 +78,7 @@ void DiagramScene::rebuild() {
     f.setBold(true);
     title->setFont(f);
     title->setPos(frame.left() + 6, frame.top() - 22);
-    for (const auto& p : d->ports) addItem(new DocumentPortItem(p));
+    for (const auto& p : d->ports) addItem(new DocumentPortItem(p, boundarySide(frame, p)));
   }
   const auto onEdit = [this](ConnectionRef ref, std::vector<bondgraph::Point> route) {
     if (auto reason = setRoute(*doc_, path_, ref, route))

@@ -4,6 +4,7 @@
 #include <QMimeData>
 #include <QScrollBar>
 #include <QWheelEvent>
+#include <algorithm>
 
 namespace bondsim::modeller {
 
@@ -23,6 +24,17 @@ void DiagramView::zoomBy(double factor) {
 
 double DiagramView::zoom() const {
   return transform().m11();
+}
+
+void DiagramView::fitDiagram() {
+  const QRectF items = scene()->itemsBoundingRect();
+  const QRect port = viewport()->rect().adjusted(kFitMargin, kFitMargin, -kFitMargin, -kFitMargin);
+  if (items.isEmpty() || port.width() < 10 || port.height() < 10) return;
+  const double z =
+      std::min({port.width() / items.width(), port.height() / items.height(), kFitMaxZoom});
+  resetTransform();
+  scale(z, z);
+  centerOn(items.center());
 }
 
 void DiagramView::wheelEvent(QWheelEvent* event) {

@@ -19,6 +19,12 @@ class DiagramView : public QGraphicsView {
   void zoomBy(double factor);
   /// The current zoom factor (1 = 100 %).
   double zoom() const;
+  /// Shows the whole diagram with a margin of kFitMargin px, zoomed to at most kFitMaxZoom.
+  void fitDiagram();
+  /// The margin fitDiagram leaves around the diagram, viewport pixels.
+  static constexpr int kFitMargin = 12;
+  /// The largest zoom fitDiagram picks (small diagrams are not blown up).
+  static constexpr double kFitMaxZoom = 1.5;
 
  Q_SIGNALS:
   /// A palette item was dropped at `scenePos`.

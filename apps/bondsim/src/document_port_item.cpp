@@ -1,26 +1,44 @@
 #include "document_port_item.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 
 #include "component_item.h"
-#include "diagram_geometry.h"
 
 namespace bondsim::modeller {
 
-DocumentPortItem::DocumentPortItem(const bondgraph::DocumentPort& port) : port_(port) {
+namespace {
+
+QFont labelFont() {
+  QFont f;
+  f.setPointSizeF(7.5);
+  return f;
+}
+
+}  // namespace
+
+DocumentPortItem::DocumentPortItem(const bondgraph::DocumentPort& port, bondgraph::Point outward)
+    : port_(port), outward_(outward) {
   setPos(port.position.x, port.position.y);
+  const QString text = QString::fromStdString(port.port.spec.name);
+  const double w = QFontMetricsF(labelFont()).horizontalAdvance(text) + 2.0;
+  label_ = QRectF(-w / 2, outward.x != 0 ? 13 : 5, w, 12);
   setFlags(ItemIsSelectable);
   setToolTip(QString::fromStdString("document port " + port.port.spec.name));
   setZValue(1);
 }
 
+QRectF DocumentPortItem::labelRect() const {
+  return mapRectToScene(label_);
+}
+
 QRectF DocumentPortItem::boundingRect() const {
-  return {-30, -22, 60, 44};
+  return QRectF(-30, -22, 60, 44) | label_.adjusted(-1, -1, 1, 1);
 }
 
 void DocumentPortItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   painter->setRenderHint(QPainter::Antialiasing);
-  const bondgraph::Point o = documentPortOutward(port_);
+  const bondgraph::Point o = outward_;
   const bool vertical = o.x != 0;
   painter->setPen(QPen(isSelected() ? QColor(20, 90, 200) : QColor(60, 60, 60), 1.3));
   painter->setBrush(QColor(230, 230, 230));
@@ -33,11 +51,8 @@ void DocumentPortItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*,
                             : port_.port.spec.kind == bondgraph::PortKind::SignalIn;
   drawArrowHead(painter, enters ? in * 12 : QPointF(o.x, o.y) * 4, enters ? in : QPointF(o.x, o.y),
                 power, 6);
-  QFont f = painter->font();
-  f.setPointSizeF(7.5);
-  painter->setFont(f);
-  painter->drawText(QRectF(-30, vertical ? 12 : 5, 60, 12), Qt::AlignCenter,
-                    QString::fromStdString(port_.port.spec.name));
+  painter->setFont(labelFont());
+  painter->drawText(label_, Qt::AlignCenter, QString::fromStdString(port_.port.spec.name));
 }
 
 }  // namespace bondsim::modeller

@@ -10,12 +10,15 @@ namespace bondsim::modeller {
 /// arrow (power) or full arrow (signal) showing the way power or the signal goes inside.
 class DocumentPortItem : public QGraphicsItem {
  public:
-  /// Draws `port` at its stored position.
-  explicit DocumentPortItem(const bondgraph::DocumentPort& port);
+  /// Draws `port` at its stored position, facing `outward` (a unit vector: the boundary side
+  /// it sits on, seen from inside).
+  DocumentPortItem(const bondgraph::DocumentPort& port, bondgraph::Point outward);
   /// The port's name.
   const std::string& name() const { return port_.port.spec.name; }
   /// Where connections attach (the port's position).
   QPointF anchor() const { return pos(); }
+  /// The box of its name, scene coordinates, as wide as the text.
+  QRectF labelRect() const;
   /// The rectangle and its label.
   QRectF boundingRect() const override;
   /// Draws the port.
@@ -23,6 +26,8 @@ class DocumentPortItem : public QGraphicsItem {
 
  private:
   bondgraph::DocumentPort port_;
+  bondgraph::Point outward_;
+  QRectF label_;  ///< item coordinates
 };
 
 }  // namespace bondsim::modeller

@@ -34,8 +34,8 @@ DocumentTab::DocumentTab(std::unique_ptr<ModelDocument> doc, QWidget* parent)
 }
 
 void DocumentTab::centreLater() {
-  // once the view has its size, show the document's items
-  QTimer::singleShot(0, view_, [this] { view_->centerOn(scene_->itemsBoundingRect().center()); });
+  // once the view has its size, show the whole document
+  QTimer::singleShot(0, view_, [this] { view_->fitDiagram(); });
 }
 
 void DocumentTab::showEvent(QShowEvent* event) {

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "bondsim/bondgraph/model_io.h"
-#include "diagram_geometry.h"
+#include "bondsim/diagram/component_ports.h"
 #include "edit_command.h"
 
 namespace bondsim::modeller {
@@ -67,20 +67,7 @@ const Component* ModelDocument::component(const DocumentPath& path) const {
 }
 
 std::vector<bondgraph::Port> ModelDocument::portsOf(const Component& c) const {
-  if (!bondgraph::hasDeclaredPorts(c.kind)) {
-    std::vector<bondgraph::Port> ports;
-    for (const auto& spec : bondgraph::fixedPorts(c.kind))
-      ports.push_back(placedFixedPort(c.kind, spec));
-    // and the signal inputs that modulate the element (e.g. an SE driven by a controller)
-    ports.insert(ports.end(), c.ports.begin(), c.ports.end());
-    return ports;
-  }
-  if (!c.ports.empty() || c.reference.empty()) return c.ports;
-  try {
-    return library().find(c.reference, model_.sourceFile, c.line, c.name).ports;
-  } catch (const std::exception&) {
-    return {};
-  }
+  return diagram::componentPorts(c, library(), model_.sourceFile);
 }
 
 Component& ModelDocument::editableComponent(Document& document, const std::string& name) {

@@ -16,6 +16,7 @@
 #include <QToolBar>
 #include <QUndoGroup>
 
+#include "arrange_edit.h"
 #include "bondsim/bondgraph/model_io.h"
 #include "build_panel.h"
 #include "component_factory.h"
@@ -185,9 +186,7 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     if (DocumentTab* t = currentTab()) t->view()->zoomBy(0.8);
   });
   addAction(view, "fit", tr("&Fit"), QKeySequence(tr("Ctrl+0")), [this] {
-    if (DocumentTab* t = currentTab())
-      t->view()->fitInView(t->scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20),
-                           Qt::KeepAspectRatio);
+    if (DocumentTab* t = currentTab()) t->view()->fitDiagram();
   });
   QAction* snap = addAction(view, "snap", tr("&Snap to Grid"), QKeySequence(), [this] {
     const bool on = action("snap")->isChecked();
@@ -202,6 +201,21 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   addAction(model, "run", tr("&Run..."), QKeySequence(tr("Ctrl+Shift+R")),
             [this] { openRunDialog(); });
   addAction(model, "stop", tr("&Stop"), QKeySequence(), [this] { run_->stop(); });
+  model->addSeparator();
+  addAction(model, "arrange", tr("&Arrange"), QKeySequence(tr("Ctrl+L")), [this] {
+    DocumentTab* t = currentTab();
+    if (t == nullptr) return;
+    if (auto refusal = arrangeDocument(*t->document(), t->path())) {
+      report(refusal);
+      return;
+    }
+    t->scene()->rebuild();
+    action("fit")->trigger();
+    statusBar()->showMessage(
+        tr("Arranged %1")
+            .arg(QString::fromStdString(t->path().empty() ? std::string("the top level")
+                                                          : pathText(t->path()))));
+  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
