@@ -26,6 +26,12 @@ bondsim_add_qtest(bondsim_window_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# every diagram under models/ as drawn: no overlapping boxes or labels; Model > Arrange
+bondsim_add_qtest(bondsim_layout_test
+  SOURCES bondsim_layout_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_gtest(cli_examples_test
   SOURCES cli_examples_test.cpp
   LIBS bondsim_test_support
