@@ -1,4 +1,5 @@
 // the modeller's editing: every edit undoes and redoes, files round-trip, refusals explain
+#include <algorithm>
 #include <QApplication>
 #include <QClipboard>
 #include <QDropEvent>
@@ -292,7 +293,13 @@ class ModellerEditorTest : public QObject {
     QCOMPARE(tab->path(), DocumentPath{"Forces"});
     QCOMPARE(tab->breadcrumb(), (QStringList{"hierarchical_vector", "Forces"}));
     QVERIFY(tab->scene()->portPosition({"", "out", -1}).has_value());  // document port drawn
-    QCOMPARE(*tab->scene()->portPosition({"", "out", -1}), QPointF(580, 200));
+    // drawn where the file puts it
+    const bondsim::bondgraph::Document* inside = tab->document()->document({"Forces"});
+    const auto out = std::find_if(inside->ports.begin(), inside->ports.end(),
+                                  [](const auto& p) { return p.port.spec.name == "out"; });
+    QVERIFY(out != inside->ports.end());
+    QCOMPARE(*tab->scene()->portPosition({"", "out", -1}),
+             QPointF(out->position.x, out->position.y));
     // the library component opens read-only
     QVERIFY(tab->goUp());
     QVERIFY(tab->openComponent("Osc"));
