@@ -6,6 +6,7 @@ add_library(bondsim_modeller_app STATIC
   src/component_factory.cpp
   src/component_item.cpp
   src/connection_item.cpp
+  src/diagram_export.cpp
   src/diagram_scene.cpp
   src/diagram_view.cpp
   src/document_path.cpp
@@ -27,8 +28,8 @@ add_library(bondsim_modeller_app STATIC
   src/simulation_worker.cpp
   src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::diagram bondsim::dae
-  bondsim::expr bondsim::coupling bondsim::ui)
+target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets Qt6::Svg bondsim::bondgraph bondsim::diagram bondsim::dae
+  bondsim::expr bondsim::coupling bondsim::ui bondsim::files)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)
 # the installed model library, relative to the prefix (cmake/BondsimInstall.cmake)

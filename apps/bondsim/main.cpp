@@ -71,8 +71,11 @@ int main(int argc, char** argv) {
                                "20");
   const QCommandLineOption pace("pace", "with --connect: realtime (default) or fast", "mode",
                                 "realtime");
+  const QCommandLineOption exportTo(
+      "export", "save the diagram shown as .svg, .pdf or .png and quit", "file");
+  const QCommandLineOption arrange("arrange", "lay the document shown out (Model > Arrange)");
   parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog,
-                     connectTo, fps, pace});
+                     connectTo, fps, pace, exportTo, arrange});
   parser.process(app);
   if (parser.value(pace) != "realtime" && parser.value(pace) != "fast") {
     std::cerr << "bondsim: --pace expects realtime or fast\n";
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
     std::cerr << "bondsim: no component document '" << parser.value(open).toStdString() << "'\n";
     return 1;
   }
+  if (tab != nullptr && parser.isSet(arrange)) window.action("arrange")->trigger();
   if (tab != nullptr && parser.isSet(build)) {
     window.build();
     waitFor([&] { return !window.buildPanel()->isBuilding(); }, 120000);
@@ -152,6 +156,14 @@ int main(int argc, char** argv) {
         QString::fromStdString(tab->document()->model().name));
     if (which == "run-viewer") runDialog->viewerBox()->setChecked(true);
     runDialog->show();
+  }
+  if (parser.isSet(exportTo)) {
+    const QString problem = window.exportDiagram(parser.value(exportTo));
+    if (!problem.isEmpty()) {
+      std::cerr << "bondsim: " << problem.toStdString() << "\n";
+      return 1;
+    }
+    if (!parser.isSet(screenshot)) return 0;
   }
   if (parser.isSet(screenshot)) {
     waitFor([] { return false; }, 300);

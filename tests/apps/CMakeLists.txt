@@ -26,6 +26,12 @@ bondsim_add_qtest(bondsim_window_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# File > Export Diagram (SVG parses, PDF and PNG written) and the View menu's docks
+bondsim_add_qtest(bondsim_export_test
+  SOURCES bondsim_export_test.cpp tutorial_images.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 # every diagram under models/ as drawn: no overlapping boxes or labels; Model > Arrange
 bondsim_add_qtest(bondsim_layout_test
   SOURCES bondsim_layout_test.cpp

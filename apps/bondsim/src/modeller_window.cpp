@@ -21,6 +21,7 @@
 #include "build_panel.h"
 #include "component_factory.h"
 #include "component_item.h"
+#include "diagram_export.h"
 #include "diagram_geometry.h"
 #include "diagram_scene.h"
 #include "diagram_view.h"
@@ -67,10 +68,10 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     addDockWidget(area, d);
     return d;
   };
-  dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea);
-  dock(tr("Build"), build_, Qt::BottomDockWidgetArea);
-  dock(tr("Run"), run_, Qt::BottomDockWidgetArea);
-  dock(tr("Plots"), plots_, Qt::RightDockWidgetArea);
+  QDockWidget* docks[] = {dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
+                          dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
+                          dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
+                          dock(tr("Plots"), plots_, Qt::RightDockWidgetArea)};
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
     if (DocumentTab* t = currentTab())
       placeItem(key, t->view()->mapToScene(t->view()->viewport()->rect().center()));
@@ -103,6 +104,13 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   addAction(file, "close", tr("&Close"), QKeySequence::Close, [this] {
     if (DocumentTab* t = currentTab(); t != nullptr && maySave(t)) delete t;
   });
+  addAction(file, "exportDiagram", tr("&Export Diagram..."), QKeySequence(tr("Ctrl+Shift+E")),
+            [this] {
+              const QString f = QFileDialog::getSaveFileName(
+                  this, tr("Export diagram"), {},
+                  tr("SVG pictures (*.svg);;PDF documents (*.pdf);;PNG images (*.png)"));
+              if (!f.isEmpty()) exportDiagram(f);
+            });
   file->addSeparator();
   quit_ = addAction(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -195,6 +203,16 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   });
   snap->setCheckable(true);
   snap->setChecked(true);
+  view->addSeparator();
+  for (QDockWidget* d : docks) {
+    QAction* shown = d->toggleViewAction();
+    shown->setObjectName("show" + d->objectName());
+    view->addAction(shown);
+  }
+  addAction(view, "resetLayout", tr("&Reset Layout"), QKeySequence(), [this, docks] {
+    restoreState(initialLayout_);
+    for (QDockWidget* d : docks) d->show();
+  });
 
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   addAction(model, "build", tr("&Build"), QKeySequence(tr("Ctrl+B")), [this] { build(); });
@@ -229,6 +247,15 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     bar->addAction(action(n));
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
+  initialLayout_ = saveState();
+}
+
+QString ModellerWindow::exportDiagram(const QString& file) {
+  DocumentTab* t = currentTab();
+  const QString problem = t == nullptr ? tr("there is no diagram to export")
+                                       : modeller::exportDiagram(*t->scene(), file);
+  statusBar()->showMessage(problem.isEmpty() ? tr("Exported %1").arg(file) : problem);
+  return problem;
 }
 
 ModellerWindow::~ModellerWindow() {

@@ -49,6 +49,9 @@ class ModellerWindow : public QMainWindow {
   bool build();
   /// Starts a run of the current model with `choice` (what the Run dialog does on OK).
   bool run(const RunChoice& choice);
+  /// Exports the current document's diagram to `file` (.svg, .pdf or .png, see
+  /// exportDiagram() in diagram_export.h); "" on success, else why not (also in the status bar).
+  QString exportDiagram(const QString& file);
   /// Shows the component a Build error names (opening its document).
   void showError(const BuildError& error);
   /// Opens the parameter dialog of the selected component.
@@ -92,6 +95,7 @@ class ModellerWindow : public QMainWindow {
   RunPanel* run_;
   QAction* quit_;
   int pasteCount_ = 0;
+  QByteArray initialLayout_;  ///< the docks as first laid out (View > Reset Layout)
   std::function<QMessageBox::StandardButton(const QString&)> askSave_;
 };
 

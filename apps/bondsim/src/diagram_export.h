@@ -1,0 +1,20 @@
+#pragma once
+
+#include <QString>
+
+class QGraphicsScene;
+
+namespace bondsim::modeller {
+
+class DiagramScene;
+
+/// The margin around an exported diagram, canvas units.
+inline constexpr double kExportMargin = 20.0;
+
+/// Writes the whole diagram of `scene` (no grid, no selection) to `file`, the format chosen by
+/// its suffix: .svg (QSvgGenerator, canvas units as px), .pdf (QPdfWriter, vector, one page
+/// the diagram's size) or .png (2 px a canvas unit). The file is written atomically. Returns
+/// "" on success, else why not, naming the file.
+QString exportDiagram(DiagramScene& scene, const QString& file);
+
+}  // namespace bondsim::modeller
