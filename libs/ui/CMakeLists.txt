@@ -4,6 +4,7 @@ bondsim_add_library(ui
   SOURCES
     src/surface_format.cpp
     src/vtk_widget.cpp
+    src/plot_style.cpp
     src/plot_image.cpp
     src/plot_widget.cpp
     include/bondsim/ui/plot_widget.h

@@ -1,13 +1,17 @@
-// the live plot widget of libs/ui: points, zoom, PNG and CSV export
+// the live plot widget of libs/ui: points, zoom, PNG and CSV export, legend, colours, ticks
 #include <QChart>
 #include <QFile>
 #include <QImage>
 #include <QLineSeries>
+#include <QListWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
 #include <clocale>
+#include <cmath>
+#include <set>
 
+#include "bondsim/ui/plot_style.h"
 #include "bondsim/ui/plot_widget.h"
 
 using bondsim::ui::PlotData;
@@ -97,6 +101,104 @@ class PlotWidgetTest : public QObject {
       QVERIFY(QString(e.what()).contains("missing/p.csv"));
     }
     std::setlocale(LC_NUMERIC, "C");
+  }
+
+  // the legend names every curve, however many, and a click on an entry toggles its curve
+  void legendNamesAndTogglesEveryCurve() {
+    PlotWidget plot;
+    plot.resize(420, 380);  // about the default dock
+    PlotData data;
+    for (int i = 0; i < 24; ++i)
+      data.series.push_back({"Wheel" + std::to_string(i / 8 + 1) + ".ch" + std::to_string(i),
+                             {0, 1, 2},
+                             {0.0, i == 5 ? 1000.0 : 1.0 * i, 0.0}});
+    plot.setData(data);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QListWidget* legend = plot.legend();
+    QCOMPARE(legend->count(), 24);
+    for (int i = 0; i < 24; ++i)
+      QCOMPARE(legend->item(i)->text().toStdString(), data.series[i].name);
+    QVERIFY(!plot.chart()->legend()->isVisible());
+    auto* y = static_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).front());
+    QVERIFY(y->max() >= 1000);
+    // a click on curve 5's entry hides it, and the axis follows the curves left
+    legend->scrollToItem(legend->item(5));
+    QTest::mouseClick(legend->viewport(), Qt::LeftButton, {},
+                      legend->visualItemRect(legend->item(5)).center());
+    QVERIFY(!plot.isSeriesVisible(5));
+    QVERIFY(!plot.chart()->series().at(5)->isVisible());
+    QVERIFY(legend->item(5)->toolTip().contains("hidden"));
+    QVERIFY2(y->max() < 100, qPrintable(QString::number(y->max())));
+    for (int i = 0; i < 24; ++i)
+      if (i != 5) QVERIFY(plot.isSeriesVisible(i));
+    // and a second click brings it back
+    QTest::mouseClick(legend->viewport(), Qt::LeftButton, {},
+                      legend->visualItemRect(legend->item(5)).center());
+    QVERIFY(plot.isSeriesVisible(5));
+    QVERIFY(y->max() >= 1000);
+    // the last entry can be reached too
+    legend->scrollToItem(legend->item(23));
+    QTest::mouseClick(legend->viewport(), Qt::LeftButton, {},
+                      legend->visualItemRect(legend->item(23)).center());
+    QVERIFY(!plot.isSeriesVisible(23));
+  }
+
+  // no two of the first 40 curves share colour and line style; the first 10 all differ
+  void curvesLookDistinct() {
+    std::set<std::pair<QRgb, int>> looks;
+    std::set<QRgb> first;
+    for (std::size_t i = 0; i < 40; ++i) {
+      looks.insert(
+          {bondsim::ui::seriesColour(i).rgb(), static_cast<int>(bondsim::ui::seriesStyle(i))});
+      if (i < 10) first.insert(bondsim::ui::seriesColour(i).rgb());
+    }
+    QCOMPARE(looks.size(), std::size_t(40));
+    QCOMPARE(first.size(), std::size_t(10));
+    PlotWidget plot;
+    PlotData data;
+    for (int i = 0; i < 12; ++i) data.series.push_back({"c" + std::to_string(i), {0, 1}, {0, 1}});
+    plot.setData(data);
+    auto* eleventh = static_cast<QLineSeries*>(plot.chart()->series().at(11));
+    QCOMPARE(eleventh->pen().style(), Qt::DashLine);
+    QCOMPARE(eleventh->pen().color(), bondsim::ui::seriesColour(1));
+  }
+
+  // ticks fall on 1, 2 or 5 x 10^k, the y range ends on ticks, labels carry the digits needed
+  void ticksAreRound() {
+    PlotWidget plot;
+    plot.resize(500, 350);
+    PlotData data;
+    data.series = {{"a", {0, 50}, {-0.04, 431.8}}};
+    plot.setData(data);
+    auto* x = static_cast<QValueAxis*>(plot.chart()->axes(Qt::Horizontal).front());
+    auto* y = static_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).front());
+    QCOMPARE(plot.tickStep(Qt::Vertical), 100.0);
+    QCOMPARE(y->tickType(), QValueAxis::TicksDynamic);
+    QCOMPARE(y->tickAnchor(), 0.0);
+    QCOMPARE(y->min(), -100.0);
+    QCOMPARE(y->max(), 500.0);
+    QCOMPARE(y->labelFormat(), QString("%.0f"));
+    QCOMPARE(plot.tickStep(Qt::Horizontal), 10.0);
+    QCOMPARE(x->min(), 0.0);
+    QCOMPARE(x->max(), 50.0);
+    data.series = {{"small", {0, 1}, {-0.013, 0.042}}};
+    plot.setData(data);
+    QCOMPARE(plot.tickStep(Qt::Vertical), 0.02);
+    QCOMPARE(y->min(), -0.02);
+    QCOMPARE(y->max(), 0.06);
+    QCOMPARE(y->labelFormat(), QString("%.2f"));
+    QCOMPARE(plot.tickStep(Qt::Horizontal), 0.2);
+    QCOMPARE(x->labelFormat(), QString("%.1f"));
+    // zooming keeps the ticks round
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.zoomBy(3.0);
+    const double step = plot.tickStep(Qt::Horizontal);
+    const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+    QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                 std::abs(mantissa - 5) < 1e-9,
+             qPrintable(QString::number(step)));
   }
 };
 

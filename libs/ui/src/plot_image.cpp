@@ -12,15 +12,11 @@
 #include <string_view>
 
 #include "bondsim/files/atomic_file.h"
+#include "bondsim/ui/plot_style.h"
 
 namespace bondsim::ui {
 
 namespace {
-
-// a qualitative palette that stays readable on white
-const QColor kPalette[] = {QColor(31, 119, 180),  QColor(214, 39, 40),   QColor(44, 160, 44),
-                           QColor(255, 127, 14),  QColor(148, 103, 189), QColor(140, 86, 75),
-                           QColor(227, 119, 194), QColor(127, 127, 127)};
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -53,15 +49,10 @@ QString tickText(double v, double step) {
 
 std::vector<double> niceTicks(double lo, double hi, int target) {
   std::vector<double> ticks;
-  if (!(hi > lo) || target < 1) return ticks;
-  const double raw = (hi - lo) / target;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = p;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * p;
-    if (step >= raw) break;
-  }
-  for (double v = std::ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) ticks.push_back(v);
+  const double step = niceStep(lo, hi, target);
+  if (step <= 0) return ticks;
+  for (double v = std::ceil(lo / step) * step; v <= hi + step * 1e-9; v += step)
+    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
   return ticks;
 }
 
@@ -155,8 +146,8 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
       }
       pen = true;
     }
-    painter.setPen(QPen(kPalette[i % std::size(kPalette)], 1.6));
-    if (s.markers) painter.setBrush(kPalette[i % std::size(kPalette)]);
+    painter.setPen(s.markers ? QPen(seriesColour(i), 1.6) : seriesPen(i, 1.6));
+    if (s.markers) painter.setBrush(seriesColour(i));
     painter.drawPath(path);
     painter.setBrush(Qt::NoBrush);
   }
@@ -167,7 +158,7 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
   const double ly = height - fm.height() / 2.0 - 2;
   for (size_t i = 0; i < plot.series.size(); ++i) {
     const QString name = QString::fromStdString(plot.series[i].name);
-    painter.setPen(QPen(kPalette[i % std::size(kPalette)], 3));
+    painter.setPen(seriesPen(i, 3));
     painter.drawLine(QPointF(lx, ly - fm.ascent() / 3.0), QPointF(lx + 18, ly - fm.ascent() / 3.0));
     painter.setPen(Qt::black);
     painter.drawText(QPointF(lx + 22, ly), name);

@@ -3,15 +3,19 @@
 #include <QChart>
 #include <QChartView>
 #include <QFile>
+#include <QHBoxLayout>
 #include <QLineSeries>
+#include <QListWidget>
+#include <QPainter>
 #include <QPixmap>
 #include <QSaveFile>
-#include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+
+#include "bondsim/ui/plot_style.h"
 
 namespace bondsim::ui {
 
@@ -37,14 +41,33 @@ PlotWidget::PlotWidget(QWidget* parent)
       chart_(new QChart),
       view_(new QChartView(chart_)),
       xAxis_(new QValueAxis),
-      yAxis_(new QValueAxis) {
+      yAxis_(new QValueAxis),
+      legend_(new QListWidget) {
   chart_->addAxis(xAxis_, Qt::AlignBottom);
   chart_->addAxis(yAxis_, Qt::AlignLeft);
+  for (QValueAxis* axis : {xAxis_, yAxis_}) {
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    connect(axis, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
+  }
+  // our own legend lists every curve, however many, and toggles them
+  chart_->legend()->hide();
   view_->setRubberBand(QChartView::RectangleRubberBand);
   view_->setRenderHint(QPainter::Antialiasing);
-  auto* layout = new QVBoxLayout(this);
+  legend_->setObjectName("legend");
+  legend_->setIconSize(QSize(28, 12));
+  legend_->setFrameShape(QFrame::NoFrame);
+  legend_->setSelectionMode(QAbstractItemView::NoSelection);
+  legend_->setToolTip(tr("Click a curve to hide or show it"));
+  connect(legend_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+    const int i = legend_->row(item);
+    setSeriesVisible(i, !isSeriesVisible(i));
+  });
+  auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(view_);
+  layout->setSpacing(0);
+  layout->addWidget(view_, 1);
+  layout->addWidget(legend_);
   // equal scales depend on the plot area's shape: follow it
   connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
     if (!data_.equalAspect || rescaling_ ||
@@ -100,20 +123,76 @@ void PlotWidget::rebuildSeries() {
   chart_->setTitle(QString::fromStdString(data_.title));
   xAxis_->setTitleText(QString::fromStdString(data_.xLabel));
   yAxis_->setTitleText(QString::fromStdString(data_.yLabel));
+  legend_->clear();
+  int widest = 0;
   for (const auto& s : data_.series) {
     auto* line = new QLineSeries;
-    line->setName(QString::fromStdString(s.name));
+    const QString name = QString::fromStdString(s.name);
+    line->setName(name);
+    line->setPen(seriesPen(series_.size(), 1.6));
     chart_->addSeries(line);
     line->attachAxis(xAxis_);
     line->attachAxis(yAxis_);
     series_.push_back(line);
+    legend_->addItem(name);
+    styleEntry(static_cast<int>(series_.size()) - 1);
+    widest = std::max(widest, legend_->fontMetrics().horizontalAdvance(name));
   }
+  legend_->setFixedWidth(std::min(widest + 60, 220));
+  legend_->setVisible(!series_.empty());
   refresh();
+}
+
+void PlotWidget::styleEntry(int i) {
+  QListWidgetItem* item = legend_->item(i);
+  const bool shown = isSeriesVisible(i);
+  QPixmap mark(28, 12);
+  mark.fill(Qt::transparent);
+  QPainter painter(&mark);
+  painter.setRenderHint(QPainter::Antialiasing);
+  QPen pen = seriesPen(static_cast<std::size_t>(i), 2.5);
+  if (!shown) pen.setColor(QColor(200, 200, 200));
+  painter.setPen(pen);
+  painter.drawLine(QPointF(1, 6), QPointF(27, 6));
+  painter.end();
+  item->setIcon(QIcon(mark));
+  item->setForeground(shown ? legend_->palette().color(QPalette::Text)
+                            : legend_->palette().color(QPalette::Disabled, QPalette::Text));
+  item->setToolTip(shown ? tr("%1: click to hide").arg(item->text())
+                         : tr("%1 (hidden): click to show").arg(item->text()));
+}
+
+bool PlotWidget::isSeriesVisible(int i) const {
+  return i >= 0 && i < static_cast<int>(series_.size()) && series_[i]->isVisible();
+}
+
+void PlotWidget::setSeriesVisible(int i, bool visible) {
+  if (i < 0 || i >= static_cast<int>(series_.size())) return;
+  series_[i]->setVisible(visible);
+  styleEntry(i);
+  rescale();
+}
+
+double PlotWidget::tickStep(Qt::Orientation axis) const {
+  return (axis == Qt::Horizontal ? xAxis_ : yAxis_)->tickInterval();
+}
+
+void PlotWidget::updateTicks() {
+  // about 8 steps across and 6 up, on 1, 2 or 5 x 10^k, labelled without needless digits
+  for (QValueAxis* axis : {xAxis_, yAxis_}) {
+    const double step = niceStep(axis->min(), axis->max(), axis == xAxis_ ? 8 : 6);
+    if (step <= 0) continue;
+    if (axis->tickInterval() != step) axis->setTickInterval(step);
+    const QString format = tickFormat(step, std::max(std::abs(axis->min()), std::abs(axis->max())));
+    if (axis->labelFormat() != format) axis->setLabelFormat(format);
+  }
 }
 
 void PlotWidget::rescale() {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const auto& s : data_.series) {
+  for (std::size_t i = 0; i < data_.series.size(); ++i) {
+    if (i < series_.size() && !series_[i]->isVisible()) continue;
+    const PlotSeries& s = data_.series[i];
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
       x0 = std::min(x0, s.x[k]);
@@ -135,11 +214,18 @@ void PlotWidget::rescale() {
     x0 = cx - 0.5 * scale * w, x1 = cx + 0.5 * scale * w;
     y0 = cy - 0.5 * scale * h, y1 = cy + 0.5 * scale * h;
   }
-  const double my = data_.equalAspect ? 0.0 : 0.05 * (y1 - y0);
+  if (!data_.equalAspect) {
+    // a little room above and below, out to whole ticks
+    const double my = 0.05 * (y1 - y0);
+    y0 -= my, y1 += my;
+    const double step = niceStep(y0, y1, 6);
+    if (step > 0) y0 = std::floor(y0 / step + 1e-9) * step, y1 = std::ceil(y1 / step - 1e-9) * step;
+  }
   rescaling_ = true;
   xAxis_->setRange(x0, x1);
-  yAxis_->setRange(y0 - my, y1 + my);
+  yAxis_->setRange(y0, y1);
   rescaling_ = false;
+  updateTicks();
 }
 
 void PlotWidget::zoomBy(double factor) {

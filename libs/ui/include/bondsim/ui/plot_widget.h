@@ -10,12 +10,17 @@
 class QChart;
 class QChartView;
 class QLineSeries;
+class QListWidget;
+class QListWidgetItem;
 class QValueAxis;
 
 namespace bondsim::ui {
 
 /// A live plot of one or more curves on Qt Charts: points are appended while a run goes on,
 /// the view zooms with a rubber band (and the wheel), and the data export as PNG and CSV.
+/// Beside the chart a legend lists every curve by name in its colour and line style (a
+/// qualitative palette of 10, dashed and dotted past 10); a click on an entry hides or shows
+/// that curve, and the axes follow the curves shown. Ticks fall on 1, 2 or 5 x 10^k.
 class PlotWidget : public QWidget {
   Q_OBJECT
 
@@ -45,10 +50,20 @@ class PlotWidget : public QWidget {
   QString csvText() const;
   /// The chart, for tests and styling.
   QChart* chart() const { return chart_; }
+  /// The legend beside the chart: one entry per curve, in order.
+  QListWidget* legend() const { return legend_; }
+  /// Whether curve `series` is shown (false for an index out of range).
+  bool isSeriesVisible(int series) const;
+  /// Shows or hides curve `series` (what a click on its legend entry does) and rescales.
+  void setSeriesVisible(int series, bool visible);
+  /// The distance between ticks on the x (Qt::Horizontal) or y axis.
+  double tickStep(Qt::Orientation axis) const;
 
  private:
   void rebuildSeries();
   void rescale();
+  void updateTicks();
+  void styleEntry(int series);
 
   PlotData data_;
   std::vector<std::size_t> shown_;  ///< points already pushed to each QLineSeries
@@ -57,6 +72,7 @@ class PlotWidget : public QWidget {
   QValueAxis* xAxis_;
   QValueAxis* yAxis_;
   std::vector<QLineSeries*> series_;
+  QListWidget* legend_;
   QRectF lastArea_;         ///< plot area of the last equal-aspect rescale, px
   bool rescaling_ = false;  ///< guards against re-entry from plotAreaChanged
 };
