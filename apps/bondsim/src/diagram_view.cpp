@@ -17,6 +17,7 @@ DiagramView::DiagramView(QGraphicsScene* scene, QWidget* parent) : QGraphicsView
 }
 
 void DiagramView::zoomBy(double factor) {
+  fitted_ = false;
   const double next = zoom() * factor;
   if (next < 0.1 || next > 8.0) return;
   scale(factor, factor);
@@ -35,9 +36,16 @@ void DiagramView::fitDiagram() {
   resetTransform();
   scale(z, z);
   centerOn(items.center());
+  fitted_ = true;
+}
+
+void DiagramView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (fitted_) fitDiagram();
 }
 
 void DiagramView::wheelEvent(QWheelEvent* event) {
+  fitted_ = false;
   if (event->modifiers() & Qt::ControlModifier) {
     zoomBy(event->angleDelta().y() > 0 ? 1.15 : 1 / 1.15);
     event->accept();
@@ -48,6 +56,7 @@ void DiagramView::wheelEvent(QWheelEvent* event) {
 
 void DiagramView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::MiddleButton) {
+    fitted_ = false;
     // pan: the hand drag wants a left press, so fake one
     setDragMode(ScrollHandDrag);
     QMouseEvent press(event->type(), event->position(), event->globalPosition(), Qt::LeftButton,

@@ -19,8 +19,11 @@ class DiagramView : public QGraphicsView {
   void zoomBy(double factor);
   /// The current zoom factor (1 = 100 %).
   double zoom() const;
-  /// Shows the whole diagram with a margin of kFitMargin px, zoomed to at most kFitMaxZoom.
+  /// Shows the whole diagram with a margin of kFitMargin px, zoomed to at most kFitMaxZoom, and
+  /// keeps it fitted when the view is resized until the user zooms or pans.
   void fitDiagram();
+  /// Whether the view still follows fitDiagram (no zoom or pan since).
+  bool isFitted() const { return fitted_; }
   /// The margin fitDiagram leaves around the diagram, viewport pixels.
   static constexpr int kFitMargin = 12;
   /// The largest zoom fitDiagram picks (small diagrams are not blown up).
@@ -31,6 +34,8 @@ class DiagramView : public QGraphicsView {
   void paletteItemDropped(const QString& item, QPointF scenePos);
 
  protected:
+  /// Refits a fitted view to its new size.
+  void resizeEvent(QResizeEvent* event) override;
   /// Ctrl+wheel zooms.
   void wheelEvent(QWheelEvent* event) override;
   /// The middle button pans.
@@ -43,6 +48,9 @@ class DiagramView : public QGraphicsView {
   void dragMoveEvent(QDragMoveEvent* event) override;
   /// Places a palette item.
   void dropEvent(QDropEvent* event) override;
+
+ private:
+  bool fitted_ = false;
 };
 
 }  // namespace bondsim::modeller

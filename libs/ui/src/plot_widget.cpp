@@ -70,6 +70,7 @@ PlotWidget::PlotWidget(QWidget* parent)
   layout->addWidget(legend_);
   // equal scales depend on the plot area's shape: follow it
   connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
+    updateTicks();
     if (!data_.equalAspect || rescaling_ ||
         std::abs(area.width() - lastArea_.width()) + std::abs(area.height() - lastArea_.height()) <
             2)
@@ -178,9 +179,13 @@ double PlotWidget::tickStep(Qt::Orientation axis) const {
 }
 
 void PlotWidget::updateTicks() {
-  // about 8 steps across and 6 up, on 1, 2 or 5 x 10^k, labelled without needless digits
+  // on 1, 2 or 5 x 10^k, labelled without needless digits: up to 8 steps across (one per
+  // 65 px of plot) and 6 up (one per 45 px)
+  const QRectF area = chart_->plotArea();
+  const int across = area.width() > 1 ? std::clamp(static_cast<int>(area.width() / 65), 2, 8) : 8;
+  const int up = area.height() > 1 ? std::clamp(static_cast<int>(area.height() / 45), 2, 6) : 6;
   for (QValueAxis* axis : {xAxis_, yAxis_}) {
-    const double step = niceStep(axis->min(), axis->max(), axis == xAxis_ ? 8 : 6);
+    const double step = niceStep(axis->min(), axis->max(), axis == xAxis_ ? across : up);
     if (step <= 0) continue;
     if (axis->tickInterval() != step) axis->setTickInterval(step);
     const QString format = tickFormat(step, std::max(std::abs(axis->min()), std::abs(axis->max())));
