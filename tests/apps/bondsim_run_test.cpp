@@ -134,8 +134,8 @@ class ModellerRunTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!window.buildPanel()->isBuilding(), 60000);
     QCOMPARE(window.buildPanel()->count(), 1);
     QString text = window.buildPanel()->item(0)->text();
-    QVERIFY2(text.contains("hierarchical_vector.bgm:10: <component name=\"Forces\">: port 'out' "
-                           "element 1 is not connected inside"),
+    QVERIFY2(text.endsWith("hierarchical_vector.bgm:10: port out[1] of Forces is not connected "
+                           "inside"),
              qPrintable(text));
     QVERIFY(window.statusBar()->currentMessage().startsWith("Build failed: "));
     QVERIFY(tab->openPath({"Osc"}));
@@ -153,15 +153,51 @@ class ModellerRunTest : public QObject {
     QVERIFY(window.build());
     QTRY_VERIFY_WITH_TIMEOUT(!window.buildPanel()->isBuilding(), 60000);
     text = window.buildPanel()->item(0)->text();
-    QVERIFY2(
-        text.contains("<component name=\"Forces.Spare\">: port 'p' element 0 is not connected"),
-        qPrintable(text));
+    // the new component has no line in the file yet
+    QVERIFY2(text.endsWith("hierarchical_vector.bgm: port p of Forces.Spare is not connected"),
+             qPrintable(text));
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
                       list->visualItemRect(list->item(0)).center());
     QCOMPARE(tab->path(), DocumentPath{"Forces"});
     QCOMPARE(tab->scene()->selectedComponents(), std::vector<std::string>{"Spare"});
     QCOMPARE(tab->scene()->componentItem("Spare")->highlightedPort(), std::string("p"));
     QCOMPARE(tab->breadcrumb(), (QStringList{"hierarchical_vector", "Forces"}));
+  }
+
+  // an unsaved model's error: no ":0:", no "element 0", and a click stays in its own tab
+  void buildErrorOfAnUnsavedModelStaysInItsTab() {
+    ModellerWindow window;
+    window.show();
+    QVERIFY(window.openFile(BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm"));
+    DocumentTab* saved = window.currentTab();
+    DocumentTab* fresh = window.newModel("sketch");
+    const std::string se = window.placeItem("kind:SE", {100, 100});
+    const std::string j = window.placeItem("kind:0", {250, 100});
+    QCOMPARE(se, std::string("SE"));
+    QVERIFY(!j.empty());
+    QVERIFY(!setComponentValues(*fresh->document(), {}, se, {{"e", "1"}}, {}));
+    QVERIFY(window.build());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildPanel()->isBuilding(), 60000);
+    QListWidget* list = window.buildPanel();
+    QCOMPARE(list->count(), 1);
+    const QString text = list->item(0)->text();
+    QVERIFY2(text == "port p of SE is not connected", qPrintable(text));
+    // the saved model has a component "U" and a top document too: the click must not go there
+    window.documents()->setCurrentWidget(saved);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualItemRect(list->item(0)).center());
+    QCOMPARE(window.currentTab(), fresh);
+    QCOMPARE(fresh->scene()->selectedComponents(), std::vector<std::string>{"SE"});
+    QCOMPARE(fresh->scene()->componentItem("SE")->highlightedPort(), std::string("p"));
+    QCOMPARE(window.statusBar()->currentMessage(), text);
+    QVERIFY(saved->scene()->selectedComponents().empty());
+    // once its model is closed, the error says so instead of jumping elsewhere
+    delete fresh;
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualItemRect(list->item(0)).center());
+    QCOMPARE(window.currentTab(), saved);
+    QCOMPARE(window.statusBar()->currentMessage(),
+             QString("The model of this error is no longer open"));
   }
 
   // every example model opens, builds and runs from the GUI, and its plots get points

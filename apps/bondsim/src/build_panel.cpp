@@ -17,8 +17,9 @@ BuildPanel::~BuildPanel() {
   if (thread_ != nullptr) thread_->wait();
 }
 
-bool BuildPanel::start(const bondgraph::Model& model) {
+bool BuildPanel::start(const bondgraph::Model& model, QObject* source) {
   if (thread_ != nullptr) return false;
+  source_ = source;
   clear();
   addItem(tr("Building %1 ...").arg(QString::fromStdString(model.name)));
   auto copy = std::make_shared<bondgraph::Model>(cloneModel(model));

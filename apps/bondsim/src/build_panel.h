@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QListWidget>
+#include <QPointer>
 #include <memory>
 
 #include "model_build.h"
@@ -19,8 +20,11 @@ class BuildPanel : public QListWidget {
   /// An empty list.
   explicit BuildPanel(QWidget* parent = nullptr);
   ~BuildPanel() override;
-  /// Starts building a copy of `model`; false when a build is already running.
-  bool start(const bondgraph::Model& model);
+  /// Starts building a copy of `model`, which `source` (e.g. its ModelDocument) holds; false
+  /// when a build is already running.
+  bool start(const bondgraph::Model& model, QObject* source = nullptr);
+  /// What holds the model last built (null when it is gone or was not given).
+  QObject* source() const { return source_; }
   /// True while a build runs.
   bool isBuilding() const { return thread_ != nullptr; }
   /// The last result.
@@ -38,6 +42,7 @@ class BuildPanel : public QListWidget {
   QThread* thread_ = nullptr;
   std::shared_ptr<BuildResult> pending_;
   BuildResult result_;
+  QPointer<QObject> source_;
 };
 
 }  // namespace bondsim::modeller

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@ namespace bondsim::modeller {
 
 /// One Build error with where it points in the model.
 struct BuildError {
-  std::string text;       ///< the whole message, "file:line: <component name="A.B">: message"
+  std::string text;       ///< in the user's words: "[file:line: ]port p of A.B is not connected"
   std::string file;       ///< file named by the error
   int line = 0;           ///< 1-based line, 0 unknown
   DocumentPath document;  ///< document holding the offending component
@@ -34,8 +35,12 @@ dae::CompileOptions compileOptionsFor(const bondgraph::Model& model,
 /// Checks library references and compiles `model` (safe to call in a worker thread on a copy).
 BuildResult buildModel(const bondgraph::Model& model);
 /// Splits a ModelError's element text (`<component name="A.B.C">`) and message into the
-/// document, component and port it names.
-BuildError locateError(const std::string& text, const std::string& file, int line,
-                       const std::string& element, const std::string& message);
+/// document, component and port it names, and words it for the Build list: "file:line: "
+/// first only when the model has a file, the component by its dotted name, and a port's
+/// element only for vector ports ("port p of A.B", "port v[1] of A"), as `dimensionOf` tells
+/// (0 when unknown).
+BuildError locateError(const std::string& file, int line, const std::string& element,
+                       const std::string& message,
+                       const std::function<int(const BuildError&)>& dimensionOf = {});
 
 }  // namespace bondsim::modeller

@@ -477,23 +477,23 @@ bool ModellerWindow::build() {
   DocumentTab* t = currentTab();
   if (t == nullptr) return false;
   statusBar()->showMessage(tr("Building ..."));
-  return build_->start(t->document()->model());
+  return build_->start(t->document()->model(), t->document());
 }
 
 void ModellerWindow::showError(const BuildError& error) {
-  // the model named by the error's file, else the current one
+  // the model that was built, saved or not; never another model that merely has such a path
+  DocumentTab* built = nullptr;
   for (int i = 0; i < documents_->count(); ++i) {
     auto* tab = static_cast<DocumentTab*>(documents_->widget(i));
-    if (tab->document()->document(error.document) != nullptr &&
-        (error.file.empty() || tab == currentTab() ||
-         tab->document()->filePath().toStdString() == error.file)) {
-      documents_->setCurrentWidget(tab);
-      break;
-    }
+    if (tab->document() == build_->source()) built = tab;
   }
-  DocumentTab* t = currentTab();
-  if (t == nullptr || !t->openPath(error.document)) return;
-  if (!error.component.empty()) t->scene()->selectComponent(error.component, error.port);
+  if (built == nullptr) {
+    statusBar()->showMessage(tr("The model of this error is no longer open"));
+    return;
+  }
+  documents_->setCurrentWidget(built);
+  if (!built->openPath(error.document)) return;
+  if (!error.component.empty()) built->scene()->selectComponent(error.component, error.port);
   statusBar()->showMessage(QString::fromStdString(error.text));
 }
 
