@@ -6,6 +6,7 @@ add_library(bondsim3d_app STATIC
   src/headless.cpp
   src/insert_choices.cpp
   src/insert_dialog.cpp
+  src/angle_turns.cpp
   src/joints_dock.cpp
   src/live_scene.cpp
   src/main_window.cpp

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSettings>
@@ -12,7 +13,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <cmath>
+#include <numbers>
 
+#include "angle_turns.h"
 #include "bondsim/render/scene_actors.h"
 #include "bondsim/scene/schema.h"
 #include "bondsim/scene/xml_reader.h"
@@ -340,6 +344,44 @@ class TreeEditTest : public QObject {
     // the actor of the hand carries the joint transform in its user matrix
     const auto& hand = view->actors()->actors().back();
     QVERIFY(std::abs(hand.placement->GetElement(0, 3) - 1.2) < 1e-12);
+  }
+
+  // a wheel that has turned 41.6 rad reads 6 turns + 223.49 degrees, not a pinned 360
+  void jointsShowTheAngleWithinATurnAndTheTurns() {
+    QCOMPARE(splitTurns(2383.5).turns, 6);
+    QCOMPARE(splitTurns(2383.5).degrees, 223.5);
+    QCOMPARE(splitTurns(-401.0).turns, -1);
+    QCOMPARE(splitTurns(-401.0).degrees, -41.0);
+    QCOMPARE(splitTurns(359.5).turns, 0);
+    QCOMPARE(splitTurns(720.0).turns, 2);
+    QCOMPARE(splitTurns(720.0).degrees, 0.0);
+    QCOMPARE(joinTurns(6, 223.5), 2383.5);
+
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
+             qPrintable(error));
+    JointsDock* dock = w.jointsDock();
+    QVERIFY(dock->turnsLabel(0) != nullptr);  // Turn is a rotation
+    QVERIFY(dock->turnsLabel(2) == nullptr);  // Reach is a translation
+    QCOMPARE(dock->turnsLabel(0)->text(), QString("0 turns"));
+    w.activeDocument()->applyJointValues({{"NestedArm/Turn", 41.6}});
+    const double degrees = 41.6 * 180.0 / std::numbers::pi;  // 2383.49...
+    QCOMPARE(dock->turnsLabel(0)->text(), QString("6 turns"));
+    QVERIFY(std::abs(dock->spinBox(0)->value() - (degrees - 2160.0)) < 0.005);
+    // a new angle within the turn keeps the six turns
+    dock->spinBox(0)->setValue(10.0);
+    const double joint = w.activeDocument()->liveScene()->kinematics().jointValue(0);
+    QVERIFY2(std::abs(joint - (2160.0 + 10.0) * std::numbers::pi / 180.0) < 1e-9,
+             qPrintable(QString::number(joint)));
+    QCOMPARE(dock->turnsLabel(0)->text(), QString("6 turns"));
+    // backwards past a turn
+    w.activeDocument()->applyJointValues({{"NestedArm/Turn", -7.0}});
+    QCOMPARE(dock->turnsLabel(0)->text(), QString("-1 turn"));
+    QVERIFY(std::abs(dock->spinBox(0)->value() - (-7.0 * 180.0 / std::numbers::pi + 360.0)) <
+            0.005);
   }
 
   void createSceneRebuildsFromTheEditedTree() {

@@ -6,8 +6,10 @@
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <cmath>
 #include <numbers>
 
+#include "angle_turns.h"
 #include "scene_document.h"
 
 namespace bondsim::viewer {
@@ -38,6 +40,19 @@ QDoubleSpinBox* JointsDock::spinBox(std::size_t index) const {
   return index < rows_.size() ? rows_[index].spin : nullptr;
 }
 
+QLabel* JointsDock::turnsLabel(std::size_t index) const {
+  return index < rows_.size() ? rows_[index].turns : nullptr;
+}
+
+namespace {
+
+QString turnsText(int turns) {
+  return std::abs(turns) == 1 ? JointsDock::tr("%1 turn").arg(turns)
+                              : JointsDock::tr("%1 turns").arg(turns);
+}
+
+}  // namespace
+
 void JointsDock::rebuild() {
   rows_.clear();
   body_ = new QWidget;
@@ -52,7 +67,8 @@ void JointsDock::rebuild() {
   for (std::size_t i = 0; i < count; ++i) {
     const bool rotation = live->jointDrive(i) == scene::DriveType::Rotation;
     const double toUi = rotation ? 180.0 / std::numbers::pi : 1.0;
-    const double range = rotation ? 360.0 : 2.0;  // degrees or metres either way
+    // degrees within a turn (the turns apart), or metres either way
+    const double range = rotation ? 359.99 : 2.0;
     auto* spin = new QDoubleSpinBox;
     spin->setRange(-range, range);
     spin->setDecimals(rotation ? 2 : 4);
@@ -70,14 +86,25 @@ void JointsDock::rebuild() {
     spin->setEnabled(!rigid);
     grid->addWidget(slider, 2 * row + 1, 0);
     grid->addWidget(spin, 2 * row + 1, 1);
+    QLabel* turns = nullptr;
+    if (rotation) {
+      turns = new QLabel(turnsText(0));
+      turns->setObjectName(QString("turns%1").arg(row));
+      turns->setToolTip(tr("whole turns of the joint; the box shows the angle within the turn"));
+      grid->addWidget(turns, 2 * row + 1, 2);
+    }
     connect(slider, &QSlider::valueChanged, spin,
             [spin](int v) { spin->setValue(static_cast<double>(v) / kSliderSteps); });
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, i, slider, toUi](double v) {
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, i, slider, toUi, rotation](double v) {
       const QSignalBlocker block(slider);
       slider->setValue(static_cast<int>(std::lround(v * kSliderSteps)));
-      if (document_ != nullptr) document_->setJointValue(i, v / toUi);
+      LiveScene* now = document_ != nullptr ? document_->liveScene() : nullptr;
+      if (now == nullptr) return;
+      // a new angle within the turn keeps the whole turns the joint has made
+      const int whole = rotation ? splitTurns(now->kinematics().jointValue(i) * toUi).turns : 0;
+      document_->setJointValue(i, joinTurns(whole, v) / toUi);
     });
-    rows_.push_back({slider, spin, toUi});
+    rows_.push_back({slider, spin, turns, toUi});
   }
   grid->setRowStretch(2 * static_cast<int>(count) + 1, 1);
   static_cast<QScrollArea*>(widget())->setWidget(body_);
@@ -88,7 +115,12 @@ void JointsDock::refreshValues() {
   LiveScene* live = document_ != nullptr ? document_->liveScene() : nullptr;
   if (live == nullptr) return;
   for (std::size_t i = 0; i < rows_.size() && i < live->kinematics().jointCount(); ++i) {
-    const double ui = live->kinematics().jointValue(i) * rows_[i].toUi;
+    double ui = live->kinematics().jointValue(i) * rows_[i].toUi;
+    if (rows_[i].turns != nullptr) {
+      const AngleTurns a = splitTurns(ui);
+      rows_[i].turns->setText(turnsText(a.turns));
+      ui = a.degrees;
+    }
     const QSignalBlocker b1(rows_[i].spin), b2(rows_[i].slider);
     rows_[i].spin->setValue(ui);
     rows_[i].slider->setValue(static_cast<int>(std::lround(ui * kSliderSteps)));
