@@ -60,7 +60,8 @@ void DiagramScene::rebuild() {
   clear();
   const bondgraph::Document* d = doc_->document(path_);
   if (d == nullptr) return;
-  QRectF frame(0, 0, 600, 400);
+  // the boundary of a component's document hugs its items (an empty one is 600 x 400)
+  QRectF frame;
   for (const auto& c : d->components) {
     auto* item = new ComponentItem(c, doc_->portsOf(c));
     addItem(item);
@@ -71,6 +72,7 @@ void DiagramScene::rebuild() {
   if (!path_.empty()) {
     // the document's boundary, with its ports on it
     for (const auto& p : d->ports) frame |= QRectF(p.position.x - 1, p.position.y - 1, 2, 2);
+    if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
     auto* boundary = addRect(frame, QPen(QColor(80, 80, 80), 2));
     boundary->setZValue(-1);
     auto* title = addSimpleText(QString::fromStdString(path_.back()));
@@ -99,6 +101,7 @@ void DiagramScene::rebuild() {
                         keep.connections.end());
     }
   }
+  if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
   setSceneRect(frame.adjusted(-200, -200, 200, 200));
 }
 

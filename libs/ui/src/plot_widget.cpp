@@ -180,10 +180,10 @@ double PlotWidget::tickStep(Qt::Orientation axis) const {
 
 void PlotWidget::updateTicks() {
   // on 1, 2 or 5 x 10^k, labelled without needless digits: up to 8 steps across (one per
-  // 65 px of plot) and 6 up (one per 45 px)
+  // 55 px of plot) and 6 up (one per 45 px), at least 4 either way
   const QRectF area = chart_->plotArea();
-  const int across = area.width() > 1 ? std::clamp(static_cast<int>(area.width() / 65), 2, 8) : 8;
-  const int up = area.height() > 1 ? std::clamp(static_cast<int>(area.height() / 45), 2, 6) : 6;
+  const int across = area.width() > 1 ? std::clamp(static_cast<int>(area.width() / 55), 4, 8) : 8;
+  const int up = area.height() > 1 ? std::clamp(static_cast<int>(area.height() / 45), 4, 6) : 6;
   for (QValueAxis* axis : {xAxis_, yAxis_}) {
     const double step = niceStep(axis->min(), axis->max(), axis == xAxis_ ? across : up);
     if (step <= 0) continue;
@@ -210,7 +210,9 @@ void PlotWidget::rescale() {
   if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
   if (data_.equalAspect) {
-    // the same units per pixel on both axes, centred on the data
+    // the same units per pixel on both axes, centred on the data, with 4 % room around it
+    const double mx = 0.04 * (x1 - x0), my = 0.04 * (y1 - y0);
+    x0 -= mx, x1 += mx, y0 -= my, y1 += my;
     const QRectF area = chart_->plotArea();
     lastArea_ = area;
     const double w = std::max(area.width(), 1.0), h = std::max(area.height(), 1.0);
