@@ -45,6 +45,14 @@ bondsim_add_gtest(cli_examples_test
 target_compile_definitions(cli_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_examples_test bondsim-cli)
 
+# bondsim-cli arrange: the modeller's Model > Arrange for whole files
+bondsim_add_gtest(cli_arrange_test
+  SOURCES cli_arrange_test.cpp
+  LIBS bondsim::bondgraph bondsim::diagram bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_arrange_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_arrange_test bondsim-cli)
+
 bondsim_add_gtest(cli_hybrid_test
   SOURCES cli_hybrid_test.cpp
   LIBS bondsim_test_support
