@@ -13,6 +13,7 @@ add_library(bondsim_modeller_app STATIC
   src/document_port_item.cpp
   src/document_tab.cpp
   src/edit_command.cpp
+  src/free_spot_edit.cpp
   src/library_folder.cpp
   src/model_build.cpp
   src/model_document.cpp

@@ -3,6 +3,7 @@ bondsim_add_library(diagram
   SOURCES
     src/geometry.cpp
     src/component_ports.cpp
+    src/free_spot.cpp
     src/graphviz_graph.cpp
     src/arrange.cpp
   PUBLIC_DEPS bondsim::bondgraph

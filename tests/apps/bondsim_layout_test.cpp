@@ -12,11 +12,13 @@
 #include "bondsim/bondgraph/model_io.h"
 #include "component_item.h"
 #include "diagram_scene.h"
+#include "diagram_view.h"
 #include "document_port_item.h"
 #include "document_tab.h"
 #include "model_document.h"
 #include "model_edits.h"
 #include "modeller_window.h"
+#include "palette_widget.h"
 
 using namespace bondsim;
 using namespace bondsim::modeller;
@@ -181,6 +183,24 @@ class BondsimLayoutTest : public QObject {
     QCOMPARE(bondgraph::writeModelString(doc.model()), piled);
     doc.undoStack()->redo();
     QCOMPARE(bondgraph::writeModelString(doc.model()), arranged);
+  }
+
+  void partsChosenFromThePaletteDoNotPileUp() {
+    ModellerWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    DocumentTab* tab = window.newModel("parts");
+    // measured right before the first choice: no event runs in between
+    const QPointF middle = tab->view()->mapToScene(tab->view()->viewport()->rect().center());
+    for (const char* key : {"kind:C", "kind:C", "kind:1", "kind:gain", "kind:word", "kind:C"})
+      Q_EMIT window.palette()->itemChosen(key);
+    QCOMPARE(tab->document()->model().root.components.size(), std::size_t(6));
+    tab->scene()->rebuild();
+    const QStringList found = problems(*tab->scene());
+    QVERIFY2(found.isEmpty(), qPrintable(found.join("\n")));
+    // the first lies in the middle of the view, on the grid
+    const auto& first = tab->document()->model().root.components.front().placement.position;
+    QVERIFY(std::abs(first.x - middle.x()) <= 5 && std::abs(first.y - middle.y()) <= 5);
   }
 
   void arrangeRefusesALibraryDocument() {

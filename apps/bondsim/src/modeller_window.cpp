@@ -26,6 +26,7 @@
 #include "diagram_scene.h"
 #include "diagram_view.h"
 #include "document_tab.h"
+#include "free_spot_edit.h"
 #include "library_folder.h"
 #include "model_document.h"
 #include "model_edits.h"
@@ -73,8 +74,11 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
                           dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
                           dock(tr("Plots"), plots_, Qt::RightDockWidgetArea)};
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
-    if (DocumentTab* t = currentTab())
-      placeItem(key, t->view()->mapToScene(t->view()->viewport()->rect().center()));
+    // a part chosen without a place goes to the free spot nearest the middle of the view
+    if (DocumentTab* t = currentTab()) {
+      const QPointF middle = t->view()->mapToScene(t->view()->viewport()->rect().center());
+      placeItem(key, freeSpotFor(*t->document(), t->path(), key, {middle.x(), middle.y()}));
+    }
   });
   connect(build_, &BuildPanel::errorActivated, this, &ModellerWindow::showError);
   connect(build_, &BuildPanel::finished, this, [this](bool ok) {
