@@ -50,6 +50,10 @@ class ModellerRobotinoTest : public QObject {
     QVERIFY2(!summary.contains("(stopped)") && summary.contains(" steps, "), qPrintable(summary));
     QCOMPARE(window.runPanel()->progressBar()->value(), 1000);
 
+    // the model's own x-y display (Path) is the tab shown first
+    QVERIFY(window.plotPanel()->plot("Path") != nullptr);
+    QVERIFY(window.plotPanel()->currentWidget()->isAncestorOf(window.plotPanel()->plot("Path")));
+
     // the path: Yc over Xc with Yref over Xref, at equal scales
     bondsim::ui::PlotWidget* path = window.plotPanel()->plot("outputs x-y");
     QVERIFY(path != nullptr);

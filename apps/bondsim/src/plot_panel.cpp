@@ -88,6 +88,7 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   }
   curves_.clear();
   named_.clear();
+  int ownXY = -1;  // the tab of the model's first x-y display: the one shown first
   // channels are "<display>.<input>": group them by display
   std::vector<std::string> order;
   std::map<std::string, std::vector<int>> groups;
@@ -113,6 +114,7 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
     data.title = info != nullptr && !info->title.empty() ? info->title : display;
     const auto& ch = groups[display];
     if (xy && ch.size() >= 2) {
+      if (ownXY < 0) ownXY = count() - 1;
       data.xLabel = channels[ch[0]];
       data.yLabel = channels[ch[1]];
       data.equalAspect = true;
@@ -170,6 +172,7 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
     }
     plot->setData(pairs);
   }
+  if (ownXY >= 0) setCurrentIndex(ownXY);
   return problem;
 }
 
