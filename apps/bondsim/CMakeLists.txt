@@ -20,6 +20,7 @@ add_library(bondsim_modeller_app STATIC
   src/model_edits.cpp
   src/modeller_window.cpp
   src/output_pairs.cpp
+  src/palette_entry.cpp
   src/palette_widget.cpp
   src/parameter_dialog.cpp
   src/port_edits.cpp

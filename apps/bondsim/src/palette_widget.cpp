@@ -5,6 +5,7 @@
 
 #include "bondsim/bondgraph/element_kind.h"
 #include "diagram_view.h"
+#include "palette_entry.h"
 
 namespace bondsim::modeller {
 
@@ -14,6 +15,7 @@ PaletteWidget::PaletteWidget(const QString& libraryFolder, QWidget* parent) : QT
   setHeaderHidden(true);
   setDragEnabled(true);
   setDragDropMode(DragOnly);
+  setIconSize(QSize(32, 20));
   const auto group = [this](const QString& title, std::initializer_list<ElementKind> kinds) {
     auto* g = new QTreeWidgetItem(this, {title});
     g->setFlags(Qt::ItemIsEnabled);
@@ -21,6 +23,9 @@ PaletteWidget::PaletteWidget(const QString& libraryFolder, QWidget* parent) : QT
       const QString name = QString::fromLatin1(bondgraph::kindName(k).data());
       auto* item = new QTreeWidgetItem(g, {name});
       item->setData(0, Qt::UserRole, "kind:" + name);
+      item->setIcon(0, symbolIcon(k));
+      item->setToolTip(
+          0, kindDescription(k) + "\n" + tr("Drag onto the canvas, or double-click to place it"));
     }
     g->setExpanded(true);
   };
