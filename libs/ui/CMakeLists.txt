@@ -7,6 +7,7 @@ bondsim_add_library(ui
     src/plot_style.cpp
     src/plot_image.cpp
     src/plot_widget.cpp
+    src/recent_files.cpp
     include/bondsim/ui/plot_widget.h
     include/bondsim/ui/vtk_widget.h
   PUBLIC_DEPS Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL ${VTK_LIBRARIES}

@@ -1,11 +1,16 @@
 #include <QAction>
 #include <QApplication>
+#include <QFileInfo>
 #include <QImage>
+#include <QMenu>
+#include <QSettings>
 #include <QTabWidget>
 #include <QTest>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 
+#include "document_tab.h"
+#include "model_document.h"
 #include "modeller_window.h"
 #include "palette_widget.h"
 
@@ -22,6 +27,33 @@ class ModellerWindowTest : public QObject {
     QCOMPARE(window.documents()->count(), 0);
     window.quitAction()->trigger();
     QVERIFY(!window.isVisible());
+  }
+
+  // File > Open Recent lists the models opened, newest first, and opens them again
+  void openRecentListsAndReopens() {
+    QSettings().remove("recentFiles");
+    bondsim::modeller::ModellerWindow window;
+    auto* recent = window.findChild<QMenu*>("recentFiles");
+    QVERIFY(recent != nullptr);
+    Q_EMIT recent->aboutToShow();
+    QCOMPARE(recent->actions().size(), 1);
+    QCOMPARE(recent->actions().front()->text(), QString("(none)"));
+    QVERIFY(!recent->actions().front()->isEnabled());
+    const QString rlc = BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm";
+    const QString msd = BONDSIM_SOURCE_DIR "/models/examples/mass_spring_damper.bgm";
+    QVERIFY(window.openFile(rlc));
+    QVERIFY(window.openFile(msd));
+    QVERIFY(window.openFile(rlc));  // once in the list, first again
+    Q_EMIT recent->aboutToShow();
+    QStringList shown;
+    for (QAction* a : recent->actions()) shown << a->text();
+    QCOMPARE(shown,
+             (QStringList{QFileInfo(rlc).absoluteFilePath(), QFileInfo(msd).absoluteFilePath()}));
+    const int tabs = window.documents()->count();
+    recent->actions().at(1)->trigger();
+    QCOMPARE(window.documents()->count(), tabs + 1);
+    QCOMPARE(window.currentTab()->document()->filePath(), QFileInfo(msd).absoluteFilePath());
+    QSettings().remove("recentFiles");
   }
 
   // every built-in palette entry shows its symbol and says what it is and its equations

@@ -18,6 +18,7 @@
 
 #include "arrange_edit.h"
 #include "bondsim/bondgraph/model_io.h"
+#include "bondsim/ui/recent_files.h"
 #include "build_panel.h"
 #include "component_factory.h"
 #include "component_item.h"
@@ -98,6 +99,11 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     const QString f =
         QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("Bond-graph models (*.bgm)"));
     if (!f.isEmpty()) openFile(f);
+  });
+  QMenu* recent = file->addMenu(tr("Open &Recent"));
+  recent->setObjectName("recentFiles");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    ui::RecentFiles().fill(recent, [this](const QString& path) { openFile(path); });
   });
   addAction(file, "save", tr("&Save"), QKeySequence::Save, [this] { saveCurrent(); });
   addAction(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] {
@@ -309,6 +315,7 @@ void ModellerWindow::updateTitles() {
 bool ModellerWindow::openFile(const QString& file) {
   try {
     addTab(new DocumentTab(ModelDocument::open(file)));
+    ui::RecentFiles().remember(file);
     statusBar()->showMessage(tr("Opened %1").arg(file));
     return true;
   } catch (const std::exception& e) {
@@ -333,6 +340,7 @@ bool ModellerWindow::saveCurrent(const QString& file) {
   }
   try {
     t->document()->save(target);
+    ui::RecentFiles().remember(target);
     statusBar()->showMessage(tr("Saved %1").arg(target));
     updateTitles();
     return true;

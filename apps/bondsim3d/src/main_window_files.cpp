@@ -9,6 +9,7 @@
 #include <QSettings>
 #include <QStatusBar>
 
+#include "bondsim/ui/recent_files.h"
 #include "main_window.h"
 #include "urdf_import_command.h"
 
@@ -126,24 +127,14 @@ void MainWindow::importUrdfWithDialog() {
 }
 
 void MainWindow::rememberRecent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value(kRecentKey).toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue(kRecentKey, recent);
+  ui::RecentFiles(kRecentKey, kMaxRecent).remember(path);
 }
 
 void MainWindow::fillRecentMenu() {
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value(kRecentKey).toStringList();
-  if (recent.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
-  for (const QString& path : recent) {
-    recentMenu_->addAction(path, this, [this, path] {
-      QString error;
-      if (!openFile(path, &error)) QMessageBox::warning(this, tr("Cannot open"), error);
-    });
-  }
+  ui::RecentFiles(kRecentKey, kMaxRecent).fill(recentMenu_, [this](const QString& path) {
+    QString error;
+    if (!openFile(path, &error)) QMessageBox::warning(this, tr("Cannot open"), error);
+  });
 }
 
 }  // namespace bondsim::viewer
