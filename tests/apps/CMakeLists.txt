@@ -32,6 +32,12 @@ bondsim_add_qtest(bondsim_export_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# the canvas's view: fit on open, kept fitted, one view per document
+bondsim_add_qtest(bondsim_view_test
+  SOURCES bondsim_view_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 # every diagram under models/ as drawn: no overlapping boxes or labels; Model > Arrange
 bondsim_add_qtest(bondsim_layout_test
   SOURCES bondsim_layout_test.cpp

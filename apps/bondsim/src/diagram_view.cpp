@@ -39,6 +39,20 @@ void DiagramView::fitDiagram() {
   fitted_ = true;
 }
 
+DiagramView::Look DiagramView::look() const {
+  return {transform(), mapToScene(viewport()->rect().center()), fitted_};
+}
+
+void DiagramView::setLook(const Look& look) {
+  if (look.fitted) {
+    fitDiagram();
+    return;
+  }
+  setTransform(look.transform);
+  centerOn(look.centre);
+  fitted_ = false;
+}
+
 void DiagramView::resizeEvent(QResizeEvent* event) {
   QGraphicsView::resizeEvent(event);
   if (fitted_) fitDiagram();

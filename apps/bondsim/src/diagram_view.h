@@ -24,6 +24,16 @@ class DiagramView : public QGraphicsView {
   void fitDiagram();
   /// Whether the view still follows fitDiagram (no zoom or pan since).
   bool isFitted() const { return fitted_; }
+  /// Where the view looks: zoom, centre (scene coordinates) and whether it follows the fit.
+  struct Look {
+    QTransform transform;  ///< the zoom
+    QPointF centre;        ///< scene point in the middle of the viewport
+    bool fitted = true;    ///< refit on resize
+  };
+  /// The current look.
+  Look look() const;
+  /// Goes back to a look taken before (refits a fitted one to the view's size).
+  void setLook(const Look& look);
   /// The margin fitDiagram leaves around the diagram, viewport pixels.
   static constexpr int kFitMargin = 12;
   /// The largest zoom fitDiagram picks (small diagrams are not blown up).

@@ -40,7 +40,8 @@ void DocumentTab::centreLater() {
 
 void DocumentTab::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
-  centreLater();
+  // a view the user zoomed or panned stays as it was (the first fit comes from the constructor)
+  if (view_->isFitted()) centreLater();
 }
 
 DocumentTab::~DocumentTab() {
@@ -58,9 +59,15 @@ const DocumentPath& DocumentTab::path() const {
 
 bool DocumentTab::openPath(const DocumentPath& path) {
   if (doc_->document(path) == nullptr) return false;
+  looks_[pathText(scene_->path())] = view_->look();
   scene_->setPath(path);
   rebuildBreadcrumb();
-  centreLater();
+  const auto kept = looks_.find(pathText(path));
+  if (kept == looks_.end() || kept->second.fitted) {
+    centreLater();
+  } else {
+    view_->setLook(kept->second);
+  }
   return true;
 }
 

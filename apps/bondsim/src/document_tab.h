@@ -1,8 +1,11 @@
 #pragma once
 
 #include <QWidget>
+#include <map>
 #include <memory>
+#include <string>
 
+#include "diagram_view.h"
 #include "document_path.h"
 
 class QHBoxLayout;
@@ -10,7 +13,6 @@ class QHBoxLayout;
 namespace bondsim::modeller {
 
 class DiagramScene;
-class DiagramView;
 class ModelDocument;
 
 /// One tab of the main window: a model, the canvas of one of its documents and a breadcrumb
@@ -30,7 +32,8 @@ class DocumentTab : public QWidget {
   DiagramView* view() const { return view_; }
   /// The document shown.
   const DocumentPath& path() const;
-  /// Shows another document of the model (false when there is none at `path`).
+  /// Shows another document of the model (false when there is none at `path`); each document
+  /// comes back with the zoom and centre it had when it was left (a new one fitted).
   bool openPath(const DocumentPath& path);
   /// Opens the document of component `name` of the current document (false if not a word model).
   bool openComponent(const std::string& name);
@@ -50,7 +53,7 @@ class DocumentTab : public QWidget {
   void parametersRequested(const QString& name);
 
  protected:
-  /// Centres the view on the document the first time it is shown.
+  /// Fits the view to the document when it is shown, unless the user zoomed or panned it.
   void showEvent(QShowEvent* event) override;
 
  private:
@@ -61,6 +64,7 @@ class DocumentTab : public QWidget {
   DiagramScene* scene_;
   DiagramView* view_;
   QHBoxLayout* crumbs_;
+  std::map<std::string, DiagramView::Look> looks_;  ///< by pathText of the documents left
 };
 
 }  // namespace bondsim::modeller
