@@ -311,7 +311,7 @@ class ModellerRunTest : public QObject {
     RunDialog dialog(run);
     QCOMPARE(dialog.field("end")->text(), QString("5"));
     QCOMPARE(dialog.field("interval")->text(), QString("0.005"));
-    QCOMPARE(dialog.fpsBox()->value(), 25);
+    QCOMPARE(dialog.fpsBox()->value(), 20);  // as bondsim-cli --fps
     QVERIFY(dialog.isValid());
     dialog.field("end")->setText("1,5");
     QVERIFY(!dialog.isValid());

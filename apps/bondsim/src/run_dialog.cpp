@@ -56,7 +56,7 @@ RunDialog::RunDialog(const bondgraph::RunSettings& run, QWidget* parent, const Q
   setWindowTitle(tr("Run"));
   QSettings settings;
   fps_->setRange(1, 120);
-  fps_->setValue(settings.value("run/fps", 25).toInt());
+  fps_->setValue(settings.value("run/fps", 20).toInt());  // the CLI's default too
   viewer_->setChecked(settings.value("run/connectViewer", false).toBool());
   channel_->setPlaceholderText(QString::fromStdString(ipc::defaultChannelName()));
   channel_->setText(settings.value("run/channel", QString()).toString());

@@ -19,7 +19,7 @@ namespace bondsim::modeller {
 /// What the Run dialog sets: the model's run settings plus the viewer options.
 struct RunChoice {
   bondgraph::RunSettings run;    ///< simulation time, output interval, max step, tolerances
-  int framesPerSecond = 25;      ///< frames per simulated second sent to the 3D viewer
+  int framesPerSecond = 20;      ///< frames per simulated second sent to the 3D viewer (as the CLI)
   bool connectToViewer = false;  ///< run connected to a bondsim3d viewer over the pipe
   std::string channel;           ///< the pipe name ("" = $BONDSIM_CHANNEL or "default")
   ipc::PacingMode pace = ipc::PacingMode::Realtime;  ///< realtime, or fast (lock-step)
