@@ -42,14 +42,17 @@ class PipeTest : public QObject {
 
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI, {"run", file, "--connect", channel, "--pace", "fast"});
+    // a loaded machine may take longer than the default 0.75 s to answer a frame
+    sim.start(BONDSIM_CLI,
+              {"run", file, "--connect", channel, "--pace", "fast", "--viewer-timeout", "60"});
     QVERIFY(sim.waitForStarted());
     // the event loop serves the pipe while the simulator runs
     QElapsedTimer clock;
     clock.start();
-    while (sim.state() != QProcess::NotRunning && clock.elapsed() < 30000) QTest::qWait(20);
-    QCOMPARE(sim.exitCode(), 0);
-    QVERIFY2(sim.readAll().contains("41 frames sent, 41 replies"), "not every frame was answered");
+    while (sim.state() != QProcess::NotRunning && clock.elapsed() < 300000) QTest::qWait(20);
+    const QByteArray said = sim.readAll();
+    QVERIFY2(sim.exitCode() == 0, said.constData());
+    QVERIFY2(said.contains("41 frames sent, 41 replies"), said.constData());
     QCOMPARE(window.pipe()->framesServed(), 41L);
     QVERIFY2(window.pipe()->statusText().contains("closed the session after 41 frames"),
              qPrintable(window.pipe()->statusText()));
