@@ -8,6 +8,7 @@
 #include "bondsim/diagram/arrange.h"
 #include "bondsim/diagram/geometry.h"
 #include "comma_locale.h"
+#include "port_maker.h"
 
 namespace bondsim::diagram {
 namespace {
@@ -16,13 +17,7 @@ using bondgraph::ElementKind;
 using bondgraph::PortKind;
 using bondgraph::PowerDirection;
 
-bondgraph::Port port(const std::string& name, PortKind kind, PowerDirection dir,
-                     const std::string& side = "left") {
-  bondgraph::Port p;
-  p.spec = {name, kind, dir, 1};
-  p.side = side;
-  return p;
-}
+using testing::port;
 
 void add(bondgraph::Document& d, const std::string& name, ElementKind kind,
          std::vector<bondgraph::Port> ports = {}) {

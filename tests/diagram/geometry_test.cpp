@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "bondsim/diagram/geometry.h"
+#include "port_maker.h"
 
 namespace bondsim::diagram {
 namespace {
@@ -10,14 +11,7 @@ using bondgraph::ElementKind;
 using bondgraph::PortKind;
 using bondgraph::PowerDirection;
 
-bondgraph::Port port(const std::string& name, PortKind kind, PowerDirection dir,
-                     const std::string& side, double offset) {
-  bondgraph::Port p;
-  p.spec = {name, kind, dir, 1};
-  p.side = side;
-  p.offset = offset;
-  return p;
-}
+using testing::port;
 
 bondgraph::Component component(ElementKind kind, const std::string& name) {
   bondgraph::Component c;
