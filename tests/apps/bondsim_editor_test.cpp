@@ -1,5 +1,4 @@
 // the modeller's editing: every edit undoes and redoes, files round-trip, refusals explain
-#include <algorithm>
 #include <QApplication>
 #include <QClipboard>
 #include <QDropEvent>
@@ -11,6 +10,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <functional>
 
 #include <map>
