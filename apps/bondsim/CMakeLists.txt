@@ -1,23 +1,26 @@
 # bondsim: the modeller. The window classes live in a library the tests link.
 set(CMAKE_AUTOMOC ON)
 add_library(bondsim_modeller_app STATIC
+  src/arrange_edit.cpp
   src/build_panel.cpp
   src/component_factory.cpp
   src/component_item.cpp
   src/connection_item.cpp
-  src/diagram_geometry.cpp
+  src/diagram_export.cpp
   src/diagram_scene.cpp
   src/diagram_view.cpp
   src/document_path.cpp
   src/document_port_item.cpp
   src/document_tab.cpp
   src/edit_command.cpp
+  src/free_spot_edit.cpp
   src/library_folder.cpp
   src/model_build.cpp
   src/model_document.cpp
   src/model_edits.cpp
   src/modeller_window.cpp
   src/output_pairs.cpp
+  src/palette_entry.cpp
   src/palette_widget.cpp
   src/parameter_dialog.cpp
   src/port_edits.cpp
@@ -27,8 +30,8 @@ add_library(bondsim_modeller_app STATIC
   src/simulation_worker.cpp
   src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets bondsim::bondgraph bondsim::dae
-  bondsim::expr bondsim::coupling bondsim::ui)
+target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets Qt6::Svg bondsim::bondgraph bondsim::diagram bondsim::dae
+  bondsim::expr bondsim::coupling bondsim::ui bondsim::files)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)
 # the installed model library, relative to the prefix (cmake/BondsimInstall.cmake)

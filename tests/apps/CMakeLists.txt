@@ -26,12 +26,38 @@ bondsim_add_qtest(bondsim_window_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# File > Export Diagram (SVG parses, PDF and PNG written) and the View menu's docks
+bondsim_add_qtest(bondsim_export_test
+  SOURCES bondsim_export_test.cpp tutorial_images.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
+# the canvas's view: fit on open, kept fitted, one view per document
+bondsim_add_qtest(bondsim_view_test
+  SOURCES bondsim_view_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
+# every diagram under models/ as drawn: no overlapping boxes or labels; Model > Arrange
+bondsim_add_qtest(bondsim_layout_test
+  SOURCES bondsim_layout_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_gtest(cli_examples_test
   SOURCES cli_examples_test.cpp
   LIBS bondsim_test_support
   LABELS e2e)
 target_compile_definitions(cli_examples_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_examples_test bondsim-cli)
+
+# bondsim-cli arrange: the modeller's Model > Arrange for whole files
+bondsim_add_gtest(cli_arrange_test
+  SOURCES cli_arrange_test.cpp
+  LIBS bondsim::bondgraph bondsim::diagram bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_arrange_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_arrange_test bondsim-cli)
 
 bondsim_add_gtest(cli_hybrid_test
   SOURCES cli_hybrid_test.cpp

@@ -5,14 +5,31 @@
 #include <QGraphicsView>
 #include <QPainter>
 #include <QTimer>
+#include <algorithm>
 #include <cmath>
 
 #include "component_item.h"
 #include "connection_item.h"
+#include "diagram_geometry.h"
 #include "document_port_item.h"
 #include "model_document.h"
 
 namespace bondsim::modeller {
+
+namespace {
+
+// the outward direction of the boundary side nearest to a document port (its stored side
+// when the port lies inside, away from the boundary)
+bondgraph::Point boundarySide(const QRectF& frame, const bondgraph::DocumentPort& port) {
+  const double x = port.position.x, y = port.position.y;
+  const double d[4] = {std::abs(x - frame.left()), std::abs(frame.right() - x),
+                       std::abs(y - frame.top()), std::abs(frame.bottom() - y)};
+  const bondgraph::Point out[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  const int best = static_cast<int>(std::min_element(d, d + 4) - d);
+  return d[best] < 2.0 ? out[best] : documentPortOutward(port);
+}
+
+}  // namespace
 
 DiagramScene::DiagramScene(ModelDocument* doc, DocumentPath path, QObject* parent)
     : QGraphicsScene(parent), doc_(doc), path_(std::move(path)) {
@@ -43,7 +60,8 @@ void DiagramScene::rebuild() {
   clear();
   const bondgraph::Document* d = doc_->document(path_);
   if (d == nullptr) return;
-  QRectF frame(0, 0, 600, 400);
+  // the boundary of a component's document hugs its items (an empty one is 600 x 400)
+  QRectF frame;
   for (const auto& c : d->components) {
     auto* item = new ComponentItem(c, doc_->portsOf(c));
     addItem(item);
@@ -54,6 +72,7 @@ void DiagramScene::rebuild() {
   if (!path_.empty()) {
     // the document's boundary, with its ports on it
     for (const auto& p : d->ports) frame |= QRectF(p.position.x - 1, p.position.y - 1, 2, 2);
+    if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
     auto* boundary = addRect(frame, QPen(QColor(80, 80, 80), 2));
     boundary->setZValue(-1);
     auto* title = addSimpleText(QString::fromStdString(path_.back()));
@@ -61,7 +80,7 @@ void DiagramScene::rebuild() {
     f.setBold(true);
     title->setFont(f);
     title->setPos(frame.left() + 6, frame.top() - 22);
-    for (const auto& p : d->ports) addItem(new DocumentPortItem(p));
+    for (const auto& p : d->ports) addItem(new DocumentPortItem(p, boundarySide(frame, p)));
   }
   const auto onEdit = [this](ConnectionRef ref, std::vector<bondgraph::Point> route) {
     if (auto reason = setRoute(*doc_, path_, ref, route))
@@ -82,6 +101,7 @@ void DiagramScene::rebuild() {
                         keep.connections.end());
     }
   }
+  if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
   setSceneRect(frame.adjusted(-200, -200, 200, 200));
 }
 

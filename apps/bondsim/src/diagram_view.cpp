@@ -4,6 +4,7 @@
 #include <QMimeData>
 #include <QScrollBar>
 #include <QWheelEvent>
+#include <algorithm>
 
 namespace bondsim::modeller {
 
@@ -16,6 +17,7 @@ DiagramView::DiagramView(QGraphicsScene* scene, QWidget* parent) : QGraphicsView
 }
 
 void DiagramView::zoomBy(double factor) {
+  fitted_ = false;
   const double next = zoom() * factor;
   if (next < 0.1 || next > 8.0) return;
   scale(factor, factor);
@@ -25,7 +27,39 @@ double DiagramView::zoom() const {
   return transform().m11();
 }
 
+void DiagramView::fitDiagram() {
+  const QRectF items = scene()->itemsBoundingRect();
+  const QRect port = viewport()->rect().adjusted(kFitMargin, kFitMargin, -kFitMargin, -kFitMargin);
+  if (items.isEmpty() || port.width() < 10 || port.height() < 10) return;
+  const double z =
+      std::min({port.width() / items.width(), port.height() / items.height(), kFitMaxZoom});
+  resetTransform();
+  scale(z, z);
+  centerOn(items.center());
+  fitted_ = true;
+}
+
+DiagramView::Look DiagramView::look() const {
+  return {transform(), mapToScene(viewport()->rect().center()), fitted_};
+}
+
+void DiagramView::setLook(const Look& look) {
+  if (look.fitted) {
+    fitDiagram();
+    return;
+  }
+  setTransform(look.transform);
+  centerOn(look.centre);
+  fitted_ = false;
+}
+
+void DiagramView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (fitted_) fitDiagram();
+}
+
 void DiagramView::wheelEvent(QWheelEvent* event) {
+  fitted_ = false;
   if (event->modifiers() & Qt::ControlModifier) {
     zoomBy(event->angleDelta().y() > 0 ? 1.15 : 1 / 1.15);
     event->accept();
@@ -36,6 +70,7 @@ void DiagramView::wheelEvent(QWheelEvent* event) {
 
 void DiagramView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::MiddleButton) {
+    fitted_ = false;
     // pan: the hand drag wants a left press, so fake one
     setDragMode(ScrollHandDrag);
     QMouseEvent press(event->type(), event->position(), event->globalPosition(), Qt::LeftButton,

@@ -34,13 +34,14 @@ DocumentTab::DocumentTab(std::unique_ptr<ModelDocument> doc, QWidget* parent)
 }
 
 void DocumentTab::centreLater() {
-  // once the view has its size, show the document's items
-  QTimer::singleShot(0, view_, [this] { view_->centerOn(scene_->itemsBoundingRect().center()); });
+  // once the view has its size, show the whole document
+  QTimer::singleShot(0, view_, [this] { view_->fitDiagram(); });
 }
 
 void DocumentTab::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
-  centreLater();
+  // a view the user zoomed or panned stays as it was (the first fit comes from the constructor)
+  if (view_->isFitted()) centreLater();
 }
 
 DocumentTab::~DocumentTab() {
@@ -58,9 +59,15 @@ const DocumentPath& DocumentTab::path() const {
 
 bool DocumentTab::openPath(const DocumentPath& path) {
   if (doc_->document(path) == nullptr) return false;
+  looks_[pathText(scene_->path())] = view_->look();
   scene_->setPath(path);
   rebuildBreadcrumb();
-  centreLater();
+  const auto kept = looks_.find(pathText(path));
+  if (kept == looks_.end() || kept->second.fitted) {
+    centreLater();
+  } else {
+    view_->setLook(kept->second);
+  }
   return true;
 }
 

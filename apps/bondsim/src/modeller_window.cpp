@@ -16,14 +16,18 @@
 #include <QToolBar>
 #include <QUndoGroup>
 
+#include "arrange_edit.h"
 #include "bondsim/bondgraph/model_io.h"
+#include "bondsim/ui/recent_files.h"
 #include "build_panel.h"
 #include "component_factory.h"
 #include "component_item.h"
+#include "diagram_export.h"
 #include "diagram_geometry.h"
 #include "diagram_scene.h"
 #include "diagram_view.h"
 #include "document_tab.h"
+#include "free_spot_edit.h"
 #include "library_folder.h"
 #include "model_document.h"
 #include "model_edits.h"
@@ -66,13 +70,16 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     addDockWidget(area, d);
     return d;
   };
-  dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea);
-  dock(tr("Build"), build_, Qt::BottomDockWidgetArea);
-  dock(tr("Run"), run_, Qt::BottomDockWidgetArea);
-  dock(tr("Plots"), plots_, Qt::RightDockWidgetArea);
+  QDockWidget* docks[] = {dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
+                          dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
+                          dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
+                          dock(tr("Plots"), plots_, Qt::RightDockWidgetArea)};
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
-    if (DocumentTab* t = currentTab())
-      placeItem(key, t->view()->mapToScene(t->view()->viewport()->rect().center()));
+    // a part chosen without a place goes to the free spot nearest the middle of the view
+    if (DocumentTab* t = currentTab()) {
+      const QPointF middle = t->view()->mapToScene(t->view()->viewport()->rect().center());
+      placeItem(key, freeSpotFor(*t->document(), t->path(), key, {middle.x(), middle.y()}));
+    }
   });
   connect(build_, &BuildPanel::errorActivated, this, &ModellerWindow::showError);
   connect(build_, &BuildPanel::finished, this, [this](bool ok) {
@@ -93,6 +100,11 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
         QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("Bond-graph models (*.bgm)"));
     if (!f.isEmpty()) openFile(f);
   });
+  QMenu* recent = file->addMenu(tr("Open &Recent"));
+  recent->setObjectName("recentFiles");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    ui::RecentFiles().fill(recent, [this](const QString& path) { openFile(path); });
+  });
   addAction(file, "save", tr("&Save"), QKeySequence::Save, [this] { saveCurrent(); });
   addAction(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] {
     const QString f =
@@ -102,6 +114,13 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   addAction(file, "close", tr("&Close"), QKeySequence::Close, [this] {
     if (DocumentTab* t = currentTab(); t != nullptr && maySave(t)) delete t;
   });
+  addAction(file, "exportDiagram", tr("&Export Diagram..."), QKeySequence(tr("Ctrl+Shift+E")),
+            [this] {
+              const QString f = QFileDialog::getSaveFileName(
+                  this, tr("Export diagram"), {},
+                  tr("SVG pictures (*.svg);;PDF documents (*.pdf);;PNG images (*.png)"));
+              if (!f.isEmpty()) exportDiagram(f);
+            });
   file->addSeparator();
   quit_ = addAction(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -185,9 +204,7 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     if (DocumentTab* t = currentTab()) t->view()->zoomBy(0.8);
   });
   addAction(view, "fit", tr("&Fit"), QKeySequence(tr("Ctrl+0")), [this] {
-    if (DocumentTab* t = currentTab())
-      t->view()->fitInView(t->scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20),
-                           Qt::KeepAspectRatio);
+    if (DocumentTab* t = currentTab()) t->view()->fitDiagram();
   });
   QAction* snap = addAction(view, "snap", tr("&Snap to Grid"), QKeySequence(), [this] {
     const bool on = action("snap")->isChecked();
@@ -196,12 +213,37 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   });
   snap->setCheckable(true);
   snap->setChecked(true);
+  view->addSeparator();
+  for (QDockWidget* d : docks) {
+    QAction* shown = d->toggleViewAction();
+    shown->setObjectName("show" + d->objectName());
+    view->addAction(shown);
+  }
+  addAction(view, "resetLayout", tr("&Reset Layout"), QKeySequence(), [this, docks] {
+    restoreState(initialLayout_);
+    for (QDockWidget* d : docks) d->show();
+  });
 
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   addAction(model, "build", tr("&Build"), QKeySequence(tr("Ctrl+B")), [this] { build(); });
   addAction(model, "run", tr("&Run..."), QKeySequence(tr("Ctrl+Shift+R")),
             [this] { openRunDialog(); });
   addAction(model, "stop", tr("&Stop"), QKeySequence(), [this] { run_->stop(); });
+  model->addSeparator();
+  addAction(model, "arrange", tr("&Arrange"), QKeySequence(tr("Ctrl+L")), [this] {
+    DocumentTab* t = currentTab();
+    if (t == nullptr) return;
+    if (auto refusal = arrangeDocument(*t->document(), t->path())) {
+      report(refusal);
+      return;
+    }
+    t->scene()->rebuild();
+    action("fit")->trigger();
+    statusBar()->showMessage(
+        tr("Arranged %1")
+            .arg(QString::fromStdString(t->path().empty() ? std::string("the top level")
+                                                          : pathText(t->path()))));
+  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
@@ -215,6 +257,15 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     bar->addAction(action(n));
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
+  initialLayout_ = saveState();
+}
+
+QString ModellerWindow::exportDiagram(const QString& file) {
+  DocumentTab* t = currentTab();
+  const QString problem = t == nullptr ? tr("there is no diagram to export")
+                                       : modeller::exportDiagram(*t->scene(), file);
+  statusBar()->showMessage(problem.isEmpty() ? tr("Exported %1").arg(file) : problem);
+  return problem;
 }
 
 ModellerWindow::~ModellerWindow() {
@@ -264,6 +315,7 @@ void ModellerWindow::updateTitles() {
 bool ModellerWindow::openFile(const QString& file) {
   try {
     addTab(new DocumentTab(ModelDocument::open(file)));
+    ui::RecentFiles().remember(file);
     statusBar()->showMessage(tr("Opened %1").arg(file));
     return true;
   } catch (const std::exception& e) {
@@ -288,6 +340,7 @@ bool ModellerWindow::saveCurrent(const QString& file) {
   }
   try {
     t->document()->save(target);
+    ui::RecentFiles().remember(target);
     statusBar()->showMessage(tr("Saved %1").arg(target));
     updateTitles();
     return true;
@@ -436,23 +489,23 @@ bool ModellerWindow::build() {
   DocumentTab* t = currentTab();
   if (t == nullptr) return false;
   statusBar()->showMessage(tr("Building ..."));
-  return build_->start(t->document()->model());
+  return build_->start(t->document()->model(), t->document());
 }
 
 void ModellerWindow::showError(const BuildError& error) {
-  // the model named by the error's file, else the current one
+  // the model that was built, saved or not; never another model that merely has such a path
+  DocumentTab* built = nullptr;
   for (int i = 0; i < documents_->count(); ++i) {
     auto* tab = static_cast<DocumentTab*>(documents_->widget(i));
-    if (tab->document()->document(error.document) != nullptr &&
-        (error.file.empty() || tab == currentTab() ||
-         tab->document()->filePath().toStdString() == error.file)) {
-      documents_->setCurrentWidget(tab);
-      break;
-    }
+    if (tab->document() == build_->source()) built = tab;
   }
-  DocumentTab* t = currentTab();
-  if (t == nullptr || !t->openPath(error.document)) return;
-  if (!error.component.empty()) t->scene()->selectComponent(error.component, error.port);
+  if (built == nullptr) {
+    statusBar()->showMessage(tr("The model of this error is no longer open"));
+    return;
+  }
+  documents_->setCurrentWidget(built);
+  if (!built->openPath(error.document)) return;
+  if (!error.component.empty()) built->scene()->selectComponent(error.component, error.port);
   statusBar()->showMessage(QString::fromStdString(error.text));
 }
 
