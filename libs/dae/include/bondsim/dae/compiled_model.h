@@ -42,13 +42,14 @@ struct ModelInfo {
   std::size_t uncontrolledStates = 0;  ///< output-only states with jumping rates, no error test
   std::size_t untestedAlgebraics = 0;  ///< algebraic unknowns with kinks, out of the error test
   std::size_t timeSignals = 0;         ///< integrators of time alone, integrated apart from IDA
-  std::size_t structuralIndex = 1;     ///< before index reduction (1: nothing differentiated, 0: reduction off)
+  std::size_t structuralIndex =
+      1;  ///< before index reduction (1: nothing differentiated, 0: reduction off)
   std::vector<std::string> differentiatedEquations;  ///< "Component: what", differentiated once
   std::vector<std::string> dummyDerivatives;         ///< states whose derivative became algebraic
   std::vector<std::string> derivativeCausality;      ///< their components (derivative causality)
-  std::string sizeReport;             ///< "n differential + m algebraic equations"
-  std::string flatSizeReport;         ///< the same before elimination
-  std::vector<StateInfo> states;      ///< the differential states
+  std::string sizeReport;                            ///< "n differential + m algebraic equations"
+  std::string flatSizeReport;                        ///< the same before elimination
+  std::vector<StateInfo> states;                     ///< the differential states
   std::vector<StateInfo> startGuesses;     ///< algebraic unknowns of IDA with a *_start guess
   std::vector<std::string> channels;       ///< display / ipc channel names, CSV order
   std::vector<std::string> outputs;        ///< named outputs, CSV order
