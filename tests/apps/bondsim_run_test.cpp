@@ -122,6 +122,21 @@ class ModellerRunTest : public QObject {
     QVERIFY(window.runPanel()->progressBar()->value() < 1000);
   }
 
+  // a model with storage in derivative causality: the Build report names the element
+  void buildReportNamesDerivativeCausality() {
+    ModellerWindow window;
+    window.show();
+    QVERIFY(
+        window.openFile(BONDSIM_SOURCE_DIR "/models/examples/derivative_causality/rigid_gear.bgm"));
+    QVERIFY(window.build());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildPanel()->isBuilding(), 60000);
+    QVERIFY(window.buildPanel()->result().compiled != nullptr);
+    QCOMPARE(window.buildPanel()->count(), 2);
+    QCOMPARE(window.buildPanel()->item(1)->text(),
+             QString("Index 2, reduced to 1: in derivative causality: Motor"));
+    QCOMPARE(window.buildPanel()->item(1)->toolTip(), QString("Differentiated: Load: flow of p"));
+  }
+
   // clicking a Build error opens the document and selects the component and its port
   void clickingBuildErrorSelectsComponent() {
     ModellerWindow window;

@@ -33,6 +33,17 @@ bool BuildPanel::start(const bondgraph::Model& model, QObject* source) {
     clear();
     if (result_.compiled) {
       addItem(tr("Build succeeded: %1").arg(QString::fromStdString(result_.sizeReport)));
+      const dae::ModelInfo& info = result_.compiled->info();
+      if (info.structuralIndex >= 2) {
+        QStringList elements, rows;
+        for (const auto& c : info.derivativeCausality) elements << QString::fromStdString(c);
+        for (const auto& r : info.differentiatedEquations) rows << QString::fromStdString(r);
+        auto* item = new QListWidgetItem(tr("Index %1, reduced to 1: in derivative causality: %2")
+                                             .arg(info.structuralIndex)
+                                             .arg(elements.join(QStringLiteral(", "))));
+        item->setToolTip(tr("Differentiated: %1").arg(rows.join(QStringLiteral("; "))));
+        addItem(item);
+      }
     } else {
       for (const auto& e : result_.errors) {
         auto* item = new QListWidgetItem(QString::fromStdString(e.text));
