@@ -33,3 +33,21 @@ function(bondsim_add_library name)
   endif()
   bondsim_target_defaults(bondsim_${name})
 endfunction()
+
+# bondsim_keep_gl_driver_loaded(<library>): under BONDSIM_SANITIZE, every program that links
+# <library> keeps Mesa's GL driver loaded to its end, so LeakSanitizer still sees the driver's
+# globals (tests/sanitizers/keep_gl_driver_loaded.cpp.in says why)
+function(bondsim_keep_gl_driver_loaded library)
+  if(NOT BONDSIM_SANITIZE)
+    return()
+  endif()
+  find_file(BONDSIM_GL_DRIVER swrast_dri.so
+    PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(NOT BONDSIM_GL_DRIVER)
+    message(WARNING "swrast_dri.so not found: LeakSanitizer may report Mesa's driver memory")
+    return()
+  endif()
+  set(source ${PROJECT_BINARY_DIR}/sanitizers/keep_gl_driver_loaded.cpp)
+  configure_file(${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_gl_driver_loaded.cpp.in ${source} @ONLY)
+  target_sources(${library} INTERFACE ${source})
+endfunction()

@@ -19,3 +19,4 @@ bondsim_add_library(render
   PUBLIC_DEPS ${VTK_LIBRARIES}
   PRIVATE_DEPS bondsim::scene bondsim::files PkgConfig::FFMPEG Threads::Threads)
 vtk_module_autoinit(TARGETS bondsim_render MODULES ${VTK_LIBRARIES})
+bondsim_keep_gl_driver_loaded(bondsim_render)

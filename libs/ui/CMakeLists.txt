@@ -15,3 +15,4 @@ vtk_module_autoinit(TARGETS bondsim_ui MODULES ${VTK_LIBRARIES})
 set_source_files_properties(src/vtk_widget.cpp PROPERTIES COMPILE_OPTIONS -Wno-cpp)
 # the live plot widget of the modeller
 target_link_libraries(bondsim_ui PUBLIC Qt6::Charts)
+bondsim_keep_gl_driver_loaded(bondsim_ui)

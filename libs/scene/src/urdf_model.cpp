@@ -137,6 +137,20 @@ void checkGraph(const urdf::ModelInterface& model, const UrdfSource& source) {
   }
 }
 
+// urdfdom's links hold their child links by shared_ptr, so a loop in the joint graph (which
+// checkGraph refuses) is a reference cycle that would outlive the model: the returned pointer
+// clears every link's children when the last owner lets go
+std::shared_ptr<urdf::ModelInterface> breakingCycles(std::shared_ptr<urdf::ModelInterface> model) {
+  urdf::ModelInterface* raw = model.get();
+  return {raw, [owner = std::move(model)](urdf::ModelInterface*) mutable {
+            for (const auto& [name, link] : owner->links_) {
+              link->child_links.clear();
+              link->child_joints.clear();
+            }
+            owner.reset();
+          }};
+}
+
 }  // namespace
 
 std::shared_ptr<urdf::ModelInterface> parseUrdfModel(const UrdfSource& source) {
@@ -146,6 +160,7 @@ std::shared_ptr<urdf::ModelInterface> parseUrdfModel(const UrdfSource& source) {
     CapturedErrors errors;
     try {
       model = urdf::parseURDF(source.text);
+      if (model) model = breakingCycles(std::move(model));
     } catch (const std::exception& e) {
       errors.messages += (errors.messages.empty() ? "" : "; ") + std::string(e.what());
       model.reset();

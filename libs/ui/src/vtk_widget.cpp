@@ -77,6 +77,9 @@ VtkWidget::VtkWidget(QWidget* parent)
 }
 
 VtkWidget::~VtkWidget() {
+  // ~QOpenGLWidget destroys the context after this object is gone: its aboutToBeDestroyed must
+  // no longer reach the slot of initializeGL, which would call into a destroyed VtkWidget
+  if (QOpenGLContext* c = context()) disconnect(c, nullptr, this, nullptr);
   makeCurrent();
   cleanupGL();
   doneCurrent();
