@@ -41,8 +41,9 @@ TEST(Arm3Connected, ToolProbeEqualsTheModelsKinematicsOneFrameEarlier) {
                                   {"--serve", name, "--sessions", "1", "--record", mp4, "--size",
                                    "320x240", kArm + "Projects/Arm3.xml"},
                                   kOut + "/" + name + ".log");
-  const auto r = runProcess(BONDSIM_CLI, {"run", kArm + "arm3.bgm", "--connect", name, "--pace",
-                                          "fast", "--fps", "20", "--out", csv});
+  const auto r =
+      runProcess(BONDSIM_CLI, {"run", kArm + "arm3.bgm", "--connect", name, "--pace", "fast",
+                               "--fps", "20", "--viewer-timeout", "60", "--out", csv});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_EQ(waitProcessFor(viewer, 60), 0) << readText(kOut + "/" + name + ".log");
   // 5 s at 20 frames per second, every one answered

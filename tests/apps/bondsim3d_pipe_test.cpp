@@ -42,7 +42,8 @@ class PipeTest : public QObject {
 
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI, {"run", file, "--connect", channel, "--pace", "fast"});
+    sim.start(BONDSIM_CLI,
+              {"run", file, "--connect", channel, "--pace", "fast", "--viewer-timeout", "60"});
     QVERIFY(sim.waitForStarted());
     // the event loop serves the pipe while the simulator runs
     QElapsedTimer clock;

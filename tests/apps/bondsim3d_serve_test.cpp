@@ -47,8 +47,9 @@ TEST(Bondsim3dServe, EveryFrameIsRenderedRecordedAndAnsweredWithTheProbe) {
       BONDSIM3D, {"--serve", name, "--sessions", "1", "--record", mp4, "--size", "320x240", kScene},
       kOut + "/" + name + ".log");
   const std::string csv = kOut + "/" + name + ".csv";
-  const auto r = runProcess(BONDSIM_CLI, {"run", model(name, "base/x base/y base/theta"),
-                                          "--connect", name, "--pace", "fast", "--out", csv});
+  const auto r =
+      runProcess(BONDSIM_CLI, {"run", model(name, "base/x base/y base/theta"), "--connect", name,
+                               "--pace", "fast", "--viewer-timeout", "60", "--out", csv});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_EQ(waitProcessFor(viewer, 30), 0) << readText(kOut + "/" + name + ".log");
   const std::string log = readText(kOut + "/" + name + ".log");
@@ -116,8 +117,8 @@ TEST(Bondsim3dServe, AKilledSimulatorLeavesTheViewerReadyForTheNext) {
   // the viewer notices the dead simulator and goes idle
   EXPECT_TRUE(waitFor("idle")) << readText(log);
   // the next simulator completes its session
-  const auto r =
-      runProcess(BONDSIM_CLI, {"run", file, "--connect", name, "--pace", "fast", "--quiet"});
+  const auto r = runProcess(BONDSIM_CLI, {"run", file, "--connect", name, "--pace", "fast",
+                                          "--viewer-timeout", "60", "--quiet"});
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(waitProcessFor(viewer, 30), 0);
   EXPECT_NE(readText(log).find("closed the session after 41 frames"), std::string::npos)
@@ -139,8 +140,9 @@ TEST(Bondsim3dServe, ASecondServerOnTheSameChannelIsRefusedNamingTheFirst) {
             std::string::npos)
       << second.output;
   // the first still serves: a simulator completes its session with it
-  const auto r = runProcess(BONDSIM_CLI, {"run", model(name, "base/x base/y base/theta"),
-                                          "--connect", name, "--pace", "fast", "--quiet"});
+  const auto r =
+      runProcess(BONDSIM_CLI, {"run", model(name, "base/x base/y base/theta"), "--connect", name,
+                               "--pace", "fast", "--viewer-timeout", "60", "--quiet"});
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(waitProcessFor(first, 30), 0) << readText(log);
 }
@@ -156,9 +158,9 @@ TEST(Bondsim3dServe, RobotinoCentreProbeFollowsTheModel) {
       startProcess(BONDSIM3D, {"--serve", name, "--sessions", "1", "--size", "320x240", project},
                    kOut + "/" + name + ".log");
   const std::string csv = kOut + "/" + name + ".csv";
-  const auto r =
-      runProcess(BONDSIM_CLI, {"run", bgm, "--t-end", "10", "--output-interval", "0.05",
-                               "--connect", name, "--fps", "20", "--pace", "fast", "--out", csv});
+  const auto r = runProcess(
+      BONDSIM_CLI, {"run", bgm, "--t-end", "10", "--output-interval", "0.05", "--connect", name,
+                    "--fps", "20", "--pace", "fast", "--viewer-timeout", "60", "--out", csv});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(waitProcessFor(viewer, 60), 0) << readText(kOut + "/" + name + ".log");
   // frames at k / 20 for k = 0..200

@@ -98,7 +98,8 @@ class VideoLiveTest : public QObject {
 
   static bool run(QProcess& sim, const QString& model, const QString& channel, const char* pace) {
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI, {"run", model, "--connect", channel, "--pace", pace});
+    sim.start(BONDSIM_CLI,
+              {"run", model, "--connect", channel, "--pace", pace, "--viewer-timeout", "60"});
     if (!sim.waitForStarted()) return false;
     return waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 60000) &&
            sim.exitCode() == 0;
@@ -170,14 +171,14 @@ class VideoLiveTest : public QObject {
     QCOMPARE(window.videoRecording()->source(), RecordingSource::LiveView);
     QProcess sim;
     sim.setProcessChannelMode(QProcess::MergedChannels);
-    sim.start(BONDSIM_CLI,
-              {"run", writeModel("resized"), "--connect", channel, "--pace", "realtime"});
+    sim.start(BONDSIM_CLI, {"run", writeModel("resized"), "--connect", channel, "--pace",
+                            "realtime", "--viewer-timeout", "60"});
     QVERIFY(sim.waitForStarted());
     QVERIFY(waitUntil([&] { return window.videoRecording()->frames() >= 8; }, 20000));
     QCOMPARE(window.videoRecording()->source(), RecordingSource::LiveView);
     window.resize(window.width() + 60, window.height() + 40);
     QVERIFY(waitUntil([&] { return sim.state() == QProcess::NotRunning; }, 60000));
-    QCOMPARE(sim.exitCode(), 0);
+    QVERIFY2(sim.exitCode() == 0, sim.readAll().constData());
     QVERIFY(window.activeView()->pixelSize() != view);
     QCOMPARE(window.videoRecording()->source(), RecordingSource::Offscreen);
     QCOMPARE(window.videoRecording()->frames(), 41L);

@@ -55,8 +55,8 @@ TEST(Bondsim3dVideoServe, RecordsTheTimeStampAndTheProbesPath) {
                    {"--serve", name, "--sessions", "1", "--record", mp4, "--size", "320x240",
                     "--time-stamp", "--trace", "TraceCart/center", kScene},
                    log);
-  const auto r =
-      runProcess(BONDSIM_CLI, {"run", model(name), "--connect", name, "--pace", "fast", "--quiet"});
+  const auto r = runProcess(BONDSIM_CLI, {"run", model(name), "--connect", name, "--pace", "fast",
+                                          "--viewer-timeout", "60", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_EQ(waitProcessFor(viewer, 60), 0) << readText(log);
   const auto probe = vt::probeVideo(mp4);
