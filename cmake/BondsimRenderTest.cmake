@@ -58,5 +58,7 @@ function(bondsim_add_render_test name)
       -DACTUAL=${out}/${name}.png -DDIFF=${out}/${name}_diff.png
       -DARGS=${joined} -DTOLERANCE=${ARG_CHANNEL_TOLERANCE} -DFRACTION=${ARG_MAX_FRACTION}
       -P ${CMAKE_CURRENT_FUNCTION_LIST_FILE})
-  set_tests_properties(render_baseline_${name} PROPERTIES LABELS "render;render_baseline" TIMEOUT 300)
+  bondsim_test_timeout(timeout 300)
+  set_tests_properties(render_baseline_${name} PROPERTIES LABELS "render;render_baseline"
+                                                          TIMEOUT ${timeout})
 endfunction()

@@ -1,5 +1,15 @@
 # helpers for the test tree
 
+# bondsim_test_timeout(<var> <seconds>): a ctest TIMEOUT, which only guards against a hang. Under
+# BONDSIM_SANITIZE it is four times as long: ASan and UBSan make the apps 2 to 5 times slower, and
+# the suite also runs beside other builds on a loaded machine
+function(bondsim_test_timeout var seconds)
+  if(BONDSIM_SANITIZE)
+    math(EXPR seconds "${seconds} * 4")
+  endif()
+  set(${var} ${seconds} PARENT_SCOPE)
+endfunction()
+
 # bondsim_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [FIXTURES_REQUIRED f]): a
 # GoogleTest executable whose tests are discovered one by one and carry the given ctest
 # labels (and need the ctest fixture f)
@@ -27,7 +37,8 @@ function(bondsim_add_display_test name)
   cmake_parse_arguments(ARG "" "WORKING_DIRECTORY" "COMMAND;LABELS" ${ARGN})
   add_test(NAME ${name}
     COMMAND ${PROJECT_SOURCE_DIR}/cmake/run-with-display.sh ${ARG_COMMAND})
-  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+  bondsim_test_timeout(timeout 300)
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${timeout})
   if(ARG_WORKING_DIRECTORY)
     set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${ARG_WORKING_DIRECTORY})
   endif()

@@ -203,7 +203,8 @@ target_compile_definitions(bondsim_tutorial_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim_tutorial_test bondsim-cli bondsim3d)
-set_tests_properties(bondsim_tutorial_test PROPERTIES TIMEOUT 900)
+bondsim_test_timeout(timeout 900)
+set_tests_properties(bondsim_tutorial_test PROPERTIES TIMEOUT ${timeout})
 # `cmake --build build/ci --target tutorial-images` rewrites docs/images/tutorial_*.png
 add_custom_target(tutorial-images
   COMMAND ${CMAKE_COMMAND} -E env BONDSIM_DOC_IMAGES=${PROJECT_SOURCE_DIR}/docs/images
