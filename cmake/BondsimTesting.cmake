@@ -71,4 +71,8 @@ function(bondsim_add_qtest name)
     BONDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   bondsim_target_defaults(${name})
   bondsim_add_display_test(${name} COMMAND $<TARGET_FILE:${name}> LABELS ${ARG_LABELS})
+  # QTest's own watchdog (300 s by default) would abort a slow run before the ctest TIMEOUT
+  bondsim_test_timeout(timeout 300)
+  math(EXPR watchdog "${timeout} * 1000")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=${watchdog}")
 endfunction()
