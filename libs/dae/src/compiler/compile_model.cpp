@@ -108,7 +108,11 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
 
   // integrators whose rate reads time alone are known functions of t: integrated apart, to near
   // rounding, and read by the equations like inputs (a reference heading, a ramp's integral)
-  std::map<std::size_t, std::pair<Expr, Expr>> signals;  // state -> (rate, rate with held modes)
+  struct TimeAlone {
+    std::size_t row;  // its rate equation
+    Expr rate, held;  // its rate, and the same with held modes
+  };
+  std::map<std::size_t, TimeAlone> signals;  // by state
   {
     std::map<std::string, std::size_t, std::less<>> stateOfDerivative;
     for (std::size_t p = 0; p < states; ++p) {
@@ -129,7 +133,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
                                : lowered[i];
       const auto held = compiler::explicitRate(heldRow, it->first);
       if (!rate || !held || !compiler::readsTimeAlone(*rate)) continue;
-      signals.emplace(p, std::make_pair(*rate, *held));
+      signals.emplace(p, TimeAlone{i, *rate, *held});
     }
   }
   if (reduced.unknowns.size() - part.explicitCount - quadrature.size() == signals.size()) {
@@ -137,14 +141,9 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   std::set<std::size_t> signalRows;      // their rate equations
   expr::Substitution signalDerivatives;  // x' -> its rate with held modes, for the other rows
-  for (std::size_t i = 0; i < states; ++i) {
-    const Expr r = explicitValue(direct[i]);
-    if ((r.op() != expr::Op::Add && r.op() != expr::Op::Sub) || !r.arg(0).isVariable()) continue;
-    for (const auto& [p, rates] : signals) {
-      if (!r.arg(0).isVariable(compiler::derivativeName(names[p]))) continue;
-      signalRows.insert(i);
-      signalDerivatives.emplace(compiler::derivativeName(names[p]), rates.second);
-    }
+  for (const auto& [p, signal] : signals) {
+    signalRows.insert(signal.row);
+    signalDerivatives.emplace(compiler::derivativeName(names[p]), signal.held);
   }
   const auto withSignalRates = [&](const Expr& e) {
     return signalDerivatives.empty() ? e : expr::simplify(expr::substitute(e, signalDerivatives));
@@ -161,7 +160,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     if (auto sig = signals.find(p); sig != signals.end()) {
       d.signalNames.push_back(u.name);
       d.signalInitial.push_back(u.initial);
-      signalRates.push_back(sig->second.first);
+      signalRates.push_back(sig->second.rate);
       continue;
     }
     if (auto q = quadrature.find(p); q != quadrature.end()) {
@@ -266,7 +265,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   // events still used by the residuals: root functions and their arguments
   // a jump in an integrator's rate of time alone is a kink in what reads it: still an event
   std::vector<Expr> usingEvents = residuals;
-  for (const auto& [p, rates] : signals) usingEvents.push_back(rates.second);
+  for (const auto& [p, signal] : signals) usingEvents.push_back(signal.held);
   const std::vector<bool> used = compiler::eventsUsedBy(lowering.events(), usingEvents, reduce);
   std::vector<Expr> roots, arguments;
   for (std::size_t k = 0; k < lowering.events().size(); ++k) {
