@@ -26,6 +26,7 @@ bondsim_add_library(dae
     src/compiler/flattener.cpp
     src/compiler/event_lowering.cpp
     src/compiler/event_modes.cpp
+    src/compiler/bipartite_matching.cpp
     src/compiler/structural_analysis.cpp
     src/compiler/error_control.cpp
     src/compiler/trivial_elimination.cpp
@@ -35,6 +36,7 @@ bondsim_add_library(dae
     src/compiler/quadrature_selection.cpp
     src/compiler/compile_steps.cpp
     src/compiler/compile_model.cpp
+    src/compiler/pass_log.cpp
     src/compiler/compiled_model.cpp
     src/compiler/algebraic_start.cpp
     src/compiler/model_dae.cpp

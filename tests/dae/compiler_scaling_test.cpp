@@ -1,16 +1,19 @@
 // the compiler's passes grow linearly with the model: counted in expression nodes walked
-// (expr::walkedNodes), never in wall time
+// (expr::walkedNodes) and matching entries read (compiler::matchingVisits), never in wall time
 #include <gtest/gtest.h>
 
 #include <bondsim/expr/operators.h>
 #include <bondsim/expr/substitute.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "bondsim/dae/compiled_model.h"
+#include "compiler/bipartite_matching.h"
 #include "compiler/flat_system.h"
 #include "compiler/output_partition.h"
+#include "compiler/pass_log.h"
 #include "compiler_test_models.h"
 
 namespace bondsim::dae::test {
@@ -102,22 +105,81 @@ bondgraph::Model chain(int cells) {
   return model;
 }
 
-long long walkedCompiling(int cells, std::size_t& states) {
+// the work of the whole compile (nodes walked + matching entries read), and of each pass
+long long workCompiling(int cells, std::size_t& states, std::vector<PassTiming>& passes) {
   const bondgraph::Model model = chain(cells);
-  const long long before = expr::walkedNodes();
-  states = compileModel(model).size();
-  return expr::walkedNodes() - before;
+  const long long before = compiler::compilerWork();
+  const CompiledModel compiled = compileModel(model);
+  states = compiled.size();
+  passes = compiled.info().passes;
+  return compiler::compilerWork() - before;
 }
 
-TEST(CompilerScaling, CompilingAFourTimesLongerChainWalksAboutFourTimesAsMuch) {
+TEST(CompilerScaling, CompilingAFourTimesLongerChainDoesAboutFourTimesTheWork) {
   std::size_t small = 0, large = 0;
-  const long long a = walkedCompiling(250, small);
-  const long long b = walkedCompiling(1000, large);
+  std::vector<PassTiming> smallPasses, largePasses;
+  const long long a = workCompiling(250, small, smallPasses);
+  const long long b = workCompiling(1000, large, largePasses);
   EXPECT_EQ(small, 500u);
   EXPECT_EQ(large, 2000u);
   // linear passes: 4x (a quadratic one would make it 16x)
   EXPECT_LT(static_cast<double>(b), 5.0 * static_cast<double>(a)) << a << " then " << b;
   EXPECT_GT(static_cast<double>(b), 3.0 * static_cast<double>(a)) << a << " then " << b;
+  // and pass by pass, each named in the report
+  ASSERT_EQ(smallPasses.size(), largePasses.size());
+  long long passWork = 0;
+  for (std::size_t i = 0; i < smallPasses.size(); ++i) {
+    const PassTiming& s = smallPasses[i];
+    const PassTiming& l = largePasses[i];
+    EXPECT_EQ(s.name, l.name);
+    EXPECT_FALSE(s.name.empty());
+    EXPECT_LE(static_cast<double>(l.work), 5.0 * static_cast<double>(s.work) + 16.0)
+        << s.name << ": " << s.work << " then " << l.work;
+    passWork += l.work;
+  }
+  EXPECT_EQ(passWork, b);
+}
+
+// equation i mentions v_i and v_{i+1}; listed so that the greedy start takes v_{i+1} for every
+// equation but the last, which is left with nothing: the perfect matching needs an augmenting
+// path along the whole chain
+std::vector<std::vector<std::size_t>> staircases(std::size_t chains, std::size_t length) {
+  std::vector<std::vector<std::size_t>> rows;
+  for (std::size_t c = 0; c < chains; ++c) {
+    const std::size_t base = c * length;
+    for (std::size_t i = 0; i + 1 < length; ++i) rows.push_back({base + i + 1, base + i});
+    rows.push_back({base + length - 1});
+  }
+  return rows;
+}
+
+long long visitsMatching(std::size_t chains, std::size_t length, std::size_t& matched) {
+  const auto rows = staircases(chains, length);
+  const long long before = compiler::matchingVisits();
+  const std::vector<long> eqToVar = compiler::maximumMatching(rows, chains * length);
+  const long long visits = compiler::matchingVisits() - before;
+  std::vector<bool> taken(chains * length, false);
+  matched = 0;
+  for (std::size_t e = 0; e < rows.size(); ++e) {
+    if (eqToVar[e] < 0) continue;
+    const auto v = static_cast<std::size_t>(eqToVar[e]);
+    EXPECT_FALSE(taken[v]) << "unknown " << v << " matched twice";
+    EXPECT_NE(std::find(rows[e].begin(), rows[e].end(), v), rows[e].end());
+    taken[v] = true;
+    ++matched;
+  }
+  return visits;
+}
+
+TEST(CompilerScaling, MatchingLongChainsReadsEachEntryAFewTimes) {
+  std::size_t small = 0, large = 0;
+  const long long a = visitsMatching(4, 5000, small);
+  const long long b = visitsMatching(4, 20000, large);
+  EXPECT_EQ(small, 4u * 5000u);  // perfect: v_i for equation i
+  EXPECT_EQ(large, 4u * 20000u);
+  const long long entries = 4 * (2 * 20000 - 1);
+  EXPECT_LT(b, 8 * entries) << "read " << b << " entries of " << entries;
+  EXPECT_LT(static_cast<double>(b), 5.0 * static_cast<double>(a)) << a << " then " << b;
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "info_command.h"
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cstdio>
 
 #include "bondsim/bondgraph/model_error.h"
@@ -144,11 +147,41 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
   }
 }
 
+// one line per pass: seconds, work (nodes walked + matching entries), name; then the totals
+void printTimings(double readSeconds, const dae::ModelInfo& info, std::ostream& out) {
+  const auto line = [&out](double seconds, long long work, const std::string& name) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%10.4f s %14lld  ", seconds, work);
+    out << text << name << "\n";
+  };
+  out << "timings (seconds, work = expression nodes walked + matching entries read):\n";
+  line(readSeconds, 0, "read model files");
+  double total = readSeconds;
+  long long work = 0;
+  for (const auto& pass : info.passes) {
+    line(pass.seconds, pass.work, pass.name);
+    total += pass.seconds;
+    work += pass.work;
+  }
+  line(total, work, "total");
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  out << "size: " << info.equationsBeforeElimination << " flat equations, " << info.sizeReport
+      << "\npeak memory: " << usage.ru_maxrss << " KiB\n";
+}
+
 }  // namespace
 
 int runInfo(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.json && options.timings) {
+    err << "bondsim-cli: info takes --json or --timings, not both\n";
+    return 2;
+  }
   try {
+    const auto start = std::chrono::steady_clock::now();
     const LoadedModel loaded = loadModel(options.model);
+    const double readSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     dae::CompileOptions compile;
     compile.eliminateTrivialEquations = options.eliminate;
     compile.reduceIndex = options.reduceIndex;
@@ -160,6 +193,7 @@ int runInfo(const RunOptions& options, std::ostream& out, std::ostream& err) {
     } else {
       printText(loaded.model.name, info, out);
     }
+    if (options.timings) printTimings(readSeconds, info, out);
     return 0;
   } catch (const std::exception& e) {
     err << "bondsim-cli: " << e.what() << "\n";

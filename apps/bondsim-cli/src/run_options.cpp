@@ -64,6 +64,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       out.reduceIndex = false;
     } else if (a == "--json" && !run) {
       out.json = true;
+    } else if (a == "--timings" && !run) {
+      out.timings = true;
     } else if (run && a == "--t-end") {
       err = number(out.endTime, true);
     } else if (run && a == "--output-interval") {

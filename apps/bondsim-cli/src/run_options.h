@@ -28,6 +28,7 @@ struct RunOptions {
   std::vector<std::string> plotXY;          ///< --plot-xy X:Y[,X:Y...] pairs for --plot
   std::string plotSize = "1000x600";        ///< --plot-size WxH
   bool json = false;                        ///< --json (info)
+  bool timings = false;                     ///< --timings (info): time and work of each pass
   bool quiet = false;                       ///< --quiet: no progress or statistics
   bool connect = false;                     ///< --connect [NAME]: drive a bondsim3d viewer
   std::string channel;                      ///< the channel NAME ("" = the default)

@@ -19,6 +19,7 @@
 #include "flattener.h"
 #include "index_reduction.h"
 #include "output_partition.h"
+#include "pass_log.h"
 #include "quadrature_selection.h"
 #include "trivial_elimination.h"
 
@@ -29,11 +30,14 @@ using compiler::FlatSystem;
 using expr::Expr;
 
 CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& options) {
+  compiler::PassLog log;
   FlatSystem sys = compiler::flatten(model, options);
   const std::vector<Expr> outputs = compiler::resolveOutputs(model, sys);
+  log.mark("flatten");
   // discontinuities become held discrete states
   compiler::EventLowering lowering;
   for (auto& eq : sys.equations) eq.residual = lowering.lower(eq.residual, eq.component);
+  log.mark("lower events");
   // the full flat system must be structurally regular
   {
     std::vector<Expr> residuals;
@@ -47,6 +51,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     for (const auto& u : sys.unknowns) unknownNames.push_back(u.name);
     compiler::checkStructure(compiler::incidence(residuals, eqNames, unknownNames), model, origins);
   }
+  log.mark("check structure");
   compiler::ReducedSystem reduced =
       compiler::eliminateTrivialEquations(sys, options.eliminateTrivialEquations);
   const expr::Substitution derivatives = compiler::resolveDerivatives(sys, model);
@@ -56,6 +61,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     compiler::guessFromElimination(sys, compiler::eliminateTrivialEquations(sys, true),
                                    lowering.events());
   }
+  log.mark("eliminate trivial equations");
   const auto reduce = [&](const Expr& e) {
     const Expr r =
         reduced.eliminated.empty() ? e : expr::simplify(expr::substitute(e, reduced.eliminated));
@@ -81,13 +87,16 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     const auto& u = sys.unknowns[reduced.unknowns[p]];
     modelStates.push_back({u.name, u.component, u.initial});
   }
+  log.mark("substitute eliminated");
   // storage in derivative causality: differentiate the hidden constraints (index 2 to 1)
   const compiler::IndexReduction indexReduction =
       compiler::reduceIndex(sys, reduced, lowered, names, states, unlower, options.reduceIndex);
+  log.mark("reduce index");
   for (const Expr& r : lowered) direct.push_back(unlower(r));
   // what only feeds outputs leaves the simultaneous solve
   const compiler::OutputPartition part =
       compiler::partitionOutputs(names, states, direct, lowered, options.partitionOutputs);
+  log.mark("partition outputs");
   const auto explicitValue = [&](const Expr& e) {
     return part.explicitValues.empty() ? e
                                        : expr::simplify(expr::substitute(e, part.explicitValues));
@@ -148,6 +157,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   const auto withSignalRates = [&](const Expr& e) {
     return signalDerivatives.empty() ? e : expr::simplify(expr::substitute(e, signalDerivatives));
   };
+  log.mark("select quadratures and time signals");
 
   auto data = std::make_shared<CompiledData>();
   CompiledData& d = *data;
@@ -199,6 +209,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
   }
   d.n = d.unknownNames.size();
+  log.mark("assemble IDA system");
   // an algebraic unknown whose value has a kink or an unbounded slope in time (abs, sqrt, a mode
   // switched by the unknowns, and every alias of one) leaves IDA's local error test: its accuracy
   // is its arguments', and at a root its own derivatives are unbounded (an orifice flow
@@ -220,6 +231,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   compiler::checkStructure(compiler::incidence(residuals, d.equationNames, d.unknownNames), model,
                            keptOrigins);
+  log.mark("error control and structure");
 
   // slots: w, w', t, cj, discrete, ipc
   expr::SlotMap slots;
@@ -260,7 +272,9 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
       }
     }
   }
+  log.mark("compile residual tapes");
   compiler::compileJacobian(d, residuals, slots);
+  log.mark("compile Jacobian");
 
   // events still used by the residuals: root functions and their arguments
   // a jump in an integrator's rate of time alone is a kink in what reads it: still an event
@@ -301,6 +315,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     }
     for (const auto& name : sys.externals) d.externalRestarts.push_back(read.count(name) > 0);
   }
+  log.mark("compile events");
 
   // states fixed by an algebraic equation alone (e.g. a differentiator's helper)
   std::vector<Expr> starts;
@@ -354,6 +369,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   d.channels = expr::compile(channelValues, slots);
   d.outputs = expr::compile(outputValues, slots);
+  log.mark("compile starts and outputs");
 
   // info
   ModelInfo& info = d.info;
@@ -389,6 +405,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.channels = d.channelNames;
   info.outputs = d.outputNames;
   info.parameters = sys.parameters;
+  info.passes = log.passes();
   return CompiledModel(std::move(data));
 }
 

@@ -107,9 +107,9 @@ Expr EventLowering::lower(const Expr& e, const std::string& component) {
     // one event per distinct operation
     Expr replacement;
     bool found = false;
-    for (const auto& [original, repl] : made_) {
-      if (original == result) {
-        replacement = repl;
+    for (auto [it, end] = made_.equal_range(result.hash()); it != end; ++it) {
+      if (it->second.first == result) {
+        replacement = it->second.second;
         found = true;
         break;
       }
@@ -147,7 +147,7 @@ Expr EventLowering::lower(const Expr& e, const std::string& component) {
           replacement = expr::apply(Op::Cond, {event(EventKind::Greater), a, b});
           break;
       }
-      made_.emplace_back(result, replacement);
+      made_.emplace(result.hash(), std::make_pair(result, replacement));
     }
     result = replacement;
   } else {

@@ -91,7 +91,8 @@ class EventLowering {
   std::unordered_map<const void*, std::pair<expr::Expr, expr::Expr>>
       memo_;                                             // node -> (node, result)
   std::string component_;                                // of the expression being lowered
-  std::vector<std::pair<expr::Expr, expr::Expr>> made_;  // original op node -> replacement
+  // original op node -> replacement, by structural hash
+  std::unordered_multimap<std::size_t, std::pair<expr::Expr, expr::Expr>> made_;
 };
 
 }  // namespace bondsim::dae::compiler

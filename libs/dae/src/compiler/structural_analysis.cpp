@@ -3,44 +3,11 @@
 #include <deque>
 #include <set>
 
+#include "bipartite_matching.h"
+
 namespace bondsim::dae::compiler {
 
 namespace {
-
-// tries to find an augmenting path from equation e (iterative DFS)
-bool augment(const Incidence& inc, std::size_t start, std::vector<long>& eqToVar,
-             std::vector<long>& varToEq, std::vector<std::size_t>& seen, std::size_t stamp) {
-  struct Frame {
-    std::size_t eq;
-    std::size_t next;
-    long via;
-  };
-  std::vector<Frame> stack{{start, 0, -1}};
-  while (!stack.empty()) {
-    Frame& f = stack.back();
-    const auto& row = inc.rows[f.eq];
-    if (f.next == row.size()) {
-      stack.pop_back();
-      continue;
-    }
-    const std::size_t v = row[f.next++];
-    if (seen[v] == stamp) continue;
-    seen[v] = stamp;
-    if (varToEq[v] < 0) {
-      // flip the path
-      long var = static_cast<long>(v);
-      for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
-        const long previous = eqToVar[it->eq];
-        eqToVar[it->eq] = var;
-        varToEq[var] = static_cast<long>(it->eq);
-        var = previous;
-      }
-      return true;
-    }
-    stack.push_back({static_cast<std::size_t>(varToEq[v]), 0, static_cast<long>(v)});
-  }
-  return false;
-}
 
 std::string list(const std::vector<std::string>& names) {
   std::string out;
@@ -53,25 +20,7 @@ std::string list(const std::vector<std::string>& names) {
 }  // namespace
 
 std::vector<long> matchEquations(const Incidence& inc) {
-  const std::size_t nv = inc.unknownNames.size();
-  std::vector<long> eqToVar(inc.rows.size(), -1);
-  std::vector<long> varToEq(nv, -1);
-  std::vector<std::size_t> seen(nv, 0);
-  // cheap greedy start, then augmenting paths
-  for (std::size_t e = 0; e < inc.rows.size(); ++e) {
-    for (std::size_t v : inc.rows[e]) {
-      if (varToEq[v] < 0) {
-        varToEq[v] = static_cast<long>(e);
-        eqToVar[e] = static_cast<long>(v);
-        break;
-      }
-    }
-  }
-  std::size_t stamp = 0;
-  for (std::size_t e = 0; e < inc.rows.size(); ++e) {
-    if (eqToVar[e] < 0) augment(inc, e, eqToVar, varToEq, seen, ++stamp);
-  }
-  return eqToVar;
+  return maximumMatching(inc.rows, inc.unknownNames.size());
 }
 
 std::string structuralProblem(const Incidence& inc, std::size_t* culprit) {

@@ -14,7 +14,7 @@ struct Incidence {
   std::vector<std::string> unknownNames;       ///< e.g. "SE1.e"
 };
 
-/// Maximum bipartite matching (augmenting paths); result[i] is the unknown matched to
+/// Maximum bipartite matching (maximumMatching); result[i] is the unknown matched to
 /// equation i, or -1.
 std::vector<long> matchEquations(const Incidence& incidence);
 

@@ -29,6 +29,13 @@ struct StateInfo {
   double initialValue;    ///< value at the start time
 };
 
+/// Time and work of one compiler pass (`bondsim-cli info --timings`).
+struct PassTiming {
+  std::string name;      ///< e.g. "flatten", "eliminate trivial equations"
+  double seconds = 0.0;  ///< wall time of the pass [s]
+  long long work = 0;    ///< expression nodes walked plus matching entries read (machine-free)
+};
+
 /// Counts and lists for `bondsim-cli info`.
 struct ModelInfo {
   std::size_t differentialEquations = 0;       ///< n: states seen by IDA
@@ -54,6 +61,7 @@ struct ModelInfo {
   std::vector<std::string> channels;       ///< display / ipc channel names, CSV order
   std::vector<std::string> outputs;        ///< named outputs, CSV order
   std::vector<ParameterValue> parameters;  ///< every parameter with its final value
+  std::vector<PassTiming> passes;          ///< the compiler's passes, in order
 };
 
 /// The flat, read-only, index-addressed DAE compiled from a bond-graph model: unknowns
