@@ -15,3 +15,13 @@ if(TARGET bondsim::ui)
   target_compile_definitions(robotino_plots PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   bondsim_target_defaults(robotino_plots)
 endif()
+
+# the chain of N library cells: compile, solve, whole process and peak memory against N, by
+# running bondsim-cli itself (a CSV, a log-log plot and the growth per decade)
+if(TARGET bondsim::ui AND TARGET bondsim-cli)
+  add_executable(scale_bench scale_bench.cpp)
+  target_link_libraries(scale_bench PRIVATE bondsim::ui)
+  target_compile_definitions(scale_bench PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+  add_dependencies(scale_bench bondsim-cli)
+  bondsim_target_defaults(scale_bench)
+endif()

@@ -14,6 +14,7 @@ bondsim_add_library(dae
     src/ida_run.cpp
     src/ida_stepwise_run.cpp
     src/quadrature_rule.cpp
+    src/gauss_kronrod.cpp
     src/time_signals.cpp
     src/ida_step_polynomial.cpp
     src/ida_failure.cpp

@@ -12,6 +12,7 @@ bondsim_add_gtest(dae_tests
     ida_solver_options_test.cpp
     ida_solver_quadrature_test.cpp
     time_signals_test.cpp
+    gauss_kronrod_test.cpp
   LIBS bondsim::dae GTest::gmock
   LABELS unit)
 # the quadrature rule is a detail of the solver, tested on its own

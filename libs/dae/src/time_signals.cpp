@@ -6,26 +6,12 @@
 
 #include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/solver_error.h"
+#include "gauss_kronrod.h"
 #include "number_format.h"
 
 namespace bondsim::dae::detail {
 
 namespace {
-
-// the 15-point Kronrod rule on [-1, 1] and the 7-point Gauss rule on its odd nodes; node 7 is 0
-constexpr std::array<double, 8> kNode = {
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245, 0.0};
-constexpr std::array<double, 8> kKronrod = {
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr std::array<double, 4> kGauss = {  // on nodes 1, 3, 5 and 7
-    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 // a panel is accepted when |K15 - G7| is below this share of the integral of |g| over it
 constexpr double kRelative = 1e-12;
@@ -37,7 +23,7 @@ constexpr double kNarrowest = 2e-15;
 
 TimeSignals::TimeSignals(std::vector<double> initial, Rates rates, Names names)
     : initial_(std::move(initial)), rates_(std::move(rates)), names_(std::move(names)) {
-  for (auto* v : {&f_, &gauss_, &sum_, &error_, &magnitude_, &cached_}) v->resize(size());
+  for (auto* v : {&f_, &sum_, &error_, &magnitude_, &cached_}) v->resize(size());
   reset(0.0);
 }
 
@@ -67,32 +53,6 @@ void TimeSignals::evaluate(double t, std::span<double> out) {
   }
 }
 
-void TimeSignals::panel(double a, double b, std::span<double> sum, std::span<double> error,
-                        std::span<double> magnitude) {
-  const std::size_t m = size();
-  const double centre = 0.5 * (a + b), half = 0.5 * (b - a);
-  std::vector<double>& gauss = gauss_;
-  std::fill(gauss.begin(), gauss.end(), 0.0);
-  std::fill(sum.begin(), sum.end(), 0.0);
-  std::fill(magnitude.begin(), magnitude.end(), 0.0);
-  for (std::size_t k = 0; k < kNode.size(); ++k) {
-    for (const double side : {-1.0, 1.0}) {
-      if (k == 7 && side > 0) break;  // the centre once
-      evaluate(centre + side * half * kNode[k], f_);
-      for (std::size_t i = 0; i < m; ++i) {
-        sum[i] += kKronrod[k] * f_[i];
-        magnitude[i] += kKronrod[k] * std::abs(f_[i]);
-        if (k % 2 == 1) gauss[i] += kGauss[k / 2] * f_[i];
-      }
-    }
-  }
-  for (std::size_t i = 0; i < m; ++i) {
-    sum[i] *= half;
-    magnitude[i] *= std::abs(half);
-    error[i] = std::abs(sum[i] - half * gauss[i]);
-  }
-}
-
 void TimeSignals::integrate(double a, double b, std::span<double> x) {
   const std::size_t m = size();
   std::vector<double>&sum = sum_, &error = error_, &magnitude = magnitude_;
@@ -102,7 +62,9 @@ void TimeSignals::integrate(double a, double b, std::span<double> x) {
   while (!pending.empty()) {
     const auto [l, r] = pending.back();
     pending.pop_back();
-    panel(l, r, sum, error, magnitude);
+    kronrodPanel(
+        kKronrod15, [this](double t, std::span<double> out) { evaluate(t, out); }, l, r, sum, error,
+        magnitude, f_);
     bool accepted = true;
     for (std::size_t i = 0; i < m && accepted; ++i) {
       accepted = error[i] <= kRelative * magnitude[i];

@@ -46,8 +46,7 @@ class TimeSignals {
     std::vector<double> x;
   };
   void integrate(double a, double b, std::span<double> x);
-  void panel(double a, double b, std::span<double> sum, std::span<double> error,
-             std::span<double> magnitude);
+
   void evaluate(double t, std::span<double> out);
 
   std::vector<double> initial_;
@@ -60,7 +59,7 @@ class TimeSignals {
   long evaluations_ = 0;
   long queryEvaluations_ = 0;
   std::size_t unconverged_ = 0;                  // the integrator that failed the last panel test
-  std::vector<double> f_, gauss_;                // one evaluation, a panel's Gauss sum
+  std::vector<double> f_;                        // one evaluation of the rates
   std::vector<double> sum_, error_, magnitude_;  // a panel's results
   std::vector<std::pair<double, double>> pending_;  // panels still to integrate
 };
