@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "run_process.h"
@@ -67,6 +68,59 @@ TEST(CliOptions, StructuralErrorNamesTheFileLineAndComponent) {
                               "effort source"),
             std::string::npos)
       << r.err;
+}
+
+TEST(CliOptions, InfoTimingsListsEveryCompilerPassWithItsWorkAndThePeakMemory) {
+  const std::string file = BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm";
+  const CliRun r = run({"info", file, "--timings"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto at = r.out.find("timings (seconds, work = expression nodes walked + matching");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::istringstream lines(r.out.substr(at));
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> names;
+  double sum = 0.0, total = -1.0;
+  long long work = 0, totalWork = -1;
+  while (std::getline(lines, line) && line.find(" s ") != std::string::npos) {
+    std::istringstream fields(line);
+    double seconds = -1.0;
+    std::string unit, name;
+    long long w = -1;
+    fields >> seconds >> unit >> w;
+    std::getline(fields >> std::ws, name);
+    EXPECT_GE(seconds, 0.0) << line;
+    EXPECT_GE(w, 0) << line;
+    if (name == "total") {
+      total = seconds;
+      totalWork = w;
+      break;
+    }
+    names.push_back(name);
+    sum += seconds;
+    work += w;
+  }
+  ASSERT_GE(names.size(), 10u) << r.out;
+  EXPECT_EQ(names.front(), "read model files");
+  EXPECT_EQ(names[1], "flatten");
+  EXPECT_NE(std::find(names.begin(), names.end(), "eliminate trivial equations"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "compile Jacobian"), names.end());
+  EXPECT_NEAR(total, sum, 1e-3 + 1e-3 * sum);
+  EXPECT_EQ(totalWork, work);
+  EXPECT_GT(work, 0);
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("size: ", 0), 0u) << line;
+  EXPECT_NE(line.find("flat equations, "), std::string::npos) << line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("peak memory: ", 0), 0u) << line;
+  EXPECT_NE(line.find(" KiB"), std::string::npos) << line;
+}
+
+TEST(CliOptions, InfoTakesJsonOrTimingsNotBoth) {
+  const CliRun r =
+      run({"info", BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--json", "--timings"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "bondsim-cli: info takes --json or --timings, not both\n");
 }
 
 }  // namespace
