@@ -1,5 +1,6 @@
 # Install rules: `cmake --install` lays out a Linux desktop program under the prefix
 #   bin/                       bondsim, bondsim-cli, bondsim3d
+#   lib/<multiarch>/bondsim/   libbondsim_cli_plot.so, the CLI's plot module (Qt Gui)
 #   share/bondsim/models/      the model library, the examples and the Robotino
 #   share/doc/bondsim/         README.md and docs/
 #   share/applications/        a .desktop file for each GUI program
@@ -14,6 +15,8 @@ include(GNUInstallDirs)
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 install(TARGETS bondsim bondsim-cli bondsim3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# the CLI's plot module, loaded by bondsim-cli only when it draws a PNG
+install(TARGETS bondsim_cli_plot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bondsim)
 
 set(BONDSIM_SHARE ${CMAKE_INSTALL_DATADIR}/bondsim)
 install(DIRECTORY models/library models/examples DESTINATION ${BONDSIM_SHARE}/models)

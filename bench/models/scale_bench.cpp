@@ -7,10 +7,6 @@
 // FOLDER/scale.png.
 //   QT_QPA_PLATFORM=offscreen scale_bench [--sizes 10,100,1000,10000,50000] [--out FOLDER]
 #include <bondsim/ui/plot_image.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 
 #include <QGuiApplication>
 #include <chrono>
@@ -22,11 +18,13 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "process_timing.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using bondsim::models::bench::Process;
+using bondsim::models::bench::runTimed;
 
 const char* const kCell = R"(<?xml version="1.0" encoding="UTF-8"?>
 <component-definition version="1" name="Cell">
@@ -86,42 +84,6 @@ void writeChain(const fs::path& file, int cells) {
       << "  <output name=\"x\" expression=\"C" << cells - 1 << ".Spring.q\"/>\n</bondgraph>\n";
 }
 
-struct Process {
-  int status = -1;
-  double wallSeconds = 0.0;
-  long peakKiB = 0;
-  std::string output;  // stdout and stderr
-};
-
-// runs `args` with stdout and stderr into `log`, as a whole process: wall time and peak memory
-Process run(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  Process p;
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
-    posix_spawn_file_actions_destroy(&actions);
-    p.output = "cannot start " + args[0];
-    return p;
-  }
-  posix_spawn_file_actions_destroy(&actions);
-  rusage usage{};
-  wait4(pid, &p.status, 0, &usage);
-  p.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  p.peakKiB = usage.ru_maxrss;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  p.output = text.str();
-  return p;
-}
-
 // the number that follows `key` in `text`, or NaN
 double numberAfter(const std::string& text, const std::string& key) {
   const auto at = text.find(key);
@@ -173,8 +135,8 @@ int main(int argc, char** argv) {
   for (int cells : sizes) {
     const fs::path model = folder / ("chain" + std::to_string(cells) + ".bgm");
     writeChain(model, cells);
-    const Process info = run({cli, "info", model.string(), "--timings"}, folder / "info.log");
-    const Process solve = run(
+    const Process info = runTimed({cli, "info", model.string(), "--timings"}, folder / "info.log");
+    const Process solve = runTimed(
         {cli, "run", model.string(), "--out", (folder / "chain.csv").string()}, folder / "run.log");
     if (info.status != 0 || solve.status != 0) {
       std::fprintf(stderr, "scale_bench: N = %d failed:\n%s\n%s\n", cells, info.output.c_str(),

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
+#include "plot_loader.h"
 #include "run_process.h"
 
 namespace bondsim::cli {
@@ -68,6 +72,54 @@ TEST(CliOptions, StructuralErrorNamesTheFileLineAndComponent) {
                               "effort source"),
             std::string::npos)
       << r.err;
+}
+
+// the CLI starts without Qt: the plot image code is a module loaded only to draw a PNG
+TEST(CliExecutable, LinksNoQtOpenGlChartsOrVtk) {
+  const auto ldd = bondsim::testing::runProcess("/usr/bin/ldd", {BONDSIM_CLI});
+  ASSERT_EQ(ldd.exitCode, 0) << ldd.output;
+  EXPECT_NE(ldd.output.find("libsundials_ida"), std::string::npos) << ldd.output;
+  for (const char* library : {"libQt6", "libGL", "libEGL", "libOpenGL", "libvtk", "libX11"}) {
+    EXPECT_EQ(ldd.output.find(library), std::string::npos) << library << " in\n" << ldd.output;
+  }
+}
+
+TEST(CliExecutable, DrawsAPlotThroughTheModuleBesideIt) {
+  const std::string png = ::testing::TempDir() + "cli_module_plot.png";
+  std::filesystem::remove(png);
+  const auto r = bondsim::testing::runProcess(
+      BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--out",
+                    ::testing::TempDir() + "cli_module_plot.csv", "--plot", png, "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(png, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(PlotLoader, LooksBesideTheProgramThenInItsInstalledLibFolder) {
+  const auto paths = plotModuleCandidates("/opt/bondsim/bin/bondsim-cli");
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_EQ(paths[0], "/opt/bondsim/bin/libbondsim_cli_plot.so");
+  EXPECT_EQ(paths[1].rfind("/opt/bondsim/lib", 0), 0u) << paths[1];
+  EXPECT_TRUE(paths[1].ends_with("/bondsim/libbondsim_cli_plot.so")) << paths[1];
+  EXPECT_TRUE(paths[2].ends_with("libbondsim_cli_plot.so")) << paths[2];
+}
+
+TEST(PlotLoader, AModuleThatCannotBeLoadedIsAnErrorNamingIt) {
+  // the environment's choice is the only one tried; this process has not loaded a module yet
+  setenv("BONDSIM_CLI_PLOT_MODULE", "/nonexistent/libplot.so", 1);
+  ui::PlotData plot;
+  std::string message;
+  try {
+    savePlotImage(plot, 100, 100, ::testing::TempDir() + "never.png");
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  unsetenv("BONDSIM_CLI_PLOT_MODULE");
+  EXPECT_EQ(message,
+            "cannot draw plots: the plot module could not be loaded:\n"
+            "  /nonexistent/libplot.so: no such file");
 }
 
 TEST(CliOptions, InfoTimingsListsEveryCompilerPassWithItsWorkAndThePeakMemory) {

@@ -58,6 +58,24 @@ TEST(DebPackage, InstalledCliRunsAnInstalledExample) {
   EXPECT_LT(err, 1e-5) << err;
 }
 
+TEST(DebPackage, InstalledCliDrawsPlotsWithItsInstalledModule) {
+  // the module lies in lib/<multiarch>/bondsim/; the CLI finds it from its own bin/
+  bool installed = false;
+  for (const auto& entry : fs::recursive_directory_iterator(kPrefix / "lib")) {
+    installed = installed || (entry.path().filename() == "libbondsim_cli_plot.so" &&
+                              entry.path().parent_path().filename() == "bondsim");
+  }
+  ASSERT_TRUE(installed);
+  const fs::path png = fs::path(PACKAGE_DIR) / "rlc.png";
+  fs::remove(png);
+  const auto r = runProcess(
+      (kPrefix / "bin" / "bondsim-cli").string(),
+      {"run", (kShare / "models/examples/rlc.bgm").string(), "--out",
+       (fs::path(PACKAGE_DIR) / "rlc-plot.csv").string(), "--plot", png.string(), "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_GT(fs::file_size(png), 1000u);
+}
+
 TEST(DebPackage, InstalledExampleFindsTheInstalledLibrary) {
   // hierarchical_vector.bgm names <library path="../library">: share/bondsim/models/library
   const fs::path csv = fs::path(PACKAGE_DIR) / "hierarchical.csv";

@@ -1,14 +1,13 @@
 #include "collect_command.h"
 
-#include <QGuiApplication>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 
-#include "bondsim/ui/plot_image.h"
 #include "csv_writer.h"
+#include "plot_loader.h"
 #include "plot_output.h"
 #include "run_metric.h"
 #include "sweep_manifest.h"
@@ -81,8 +80,7 @@ void savePlot(const CollectOptions& o, const std::vector<SweepRun>& runs,
     }
     plot.series = {all};
   }
-  const auto app = guiForText();
-  ui::savePlotPng(plot, w, h, QString::fromStdString(o.plot));
+  savePlotImage(plot, w, h, o.plot);
 }
 
 }  // namespace

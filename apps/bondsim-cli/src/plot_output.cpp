@@ -1,14 +1,10 @@
 #include "plot_output.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <QGuiApplication>
 #include <charconv>
 #include <memory>
 #include <stdexcept>
 
-#include "bondsim/ui/plot_image.h"
+#include "plot_loader.h"
 
 namespace bondsim::cli {
 
@@ -38,28 +34,9 @@ std::pair<int, int> plotSize(const std::string& size) {
   return {w, h};
 }
 
-std::unique_ptr<QGuiApplication> guiForText() {
-  std::unique_ptr<QGuiApplication> app;
-  if (QGuiApplication::instance() == nullptr) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    // qt wants a private runtime folder and complains on stderr without one
-    if (qgetenv("XDG_RUNTIME_DIR").isEmpty()) {
-      const std::string dir = "/tmp/bondsim-runtime-" + std::to_string(getuid());
-      mkdir(dir.c_str(), 0700);
-      qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir));
-    }
-    static int argc = 1;
-    static char name[] = "bondsim-cli";
-    static char* argv[] = {name, nullptr};
-    app = std::make_unique<QGuiApplication>(argc, argv);
-  }
-  return app;
-}
-
 void PlotCollector::save(const std::string& file, const std::string& size,
                          const std::string& title) const {
   const auto [w, h] = plotSize(size);
-  const auto app = guiForText();
   ui::PlotData plot;
   plot.title = title;
   plot.xLabel = "time [s]";
@@ -67,7 +44,7 @@ void PlotCollector::save(const std::string& file, const std::string& size,
   for (size_t i = 0; i < values_.size(); ++i) {
     plot.series.push_back({names[i], time_, values_[i]});
   }
-  ui::savePlotPng(plot, w, h, QString::fromStdString(file));
+  savePlotImage(plot, w, h, file);
 }
 
 void PlotCollector::saveXY(const std::string& file, const std::string& size,
@@ -94,8 +71,7 @@ void PlotCollector::saveXY(const std::string& file, const std::string& size,
     plot.series.push_back({y + " over " + x, column(x), column(y)});
     if (plot.xLabel.empty()) plot.xLabel = x, plot.yLabel = y;
   }
-  const auto app = guiForText();
-  ui::savePlotPng(plot, w, h, QString::fromStdString(file));
+  savePlotImage(plot, w, h, file);
 }
 
 }  // namespace bondsim::cli

@@ -7,19 +7,13 @@
 
 #include "bondsim/dae/simulation.h"
 
-class QGuiApplication;
-
 namespace bondsim::cli {
 
 /// Reads a plot size "WxH" in pixels; throws std::runtime_error quoting it.
 std::pair<int, int> plotSize(const std::string& size);
 
-/// A QGuiApplication on the offscreen platform when none exists yet (text drawing needs
-/// one; no display is used), else nullptr. Keep it alive while drawing.
-std::unique_ptr<QGuiApplication> guiForText();
-
 /// Collects the display channels (or, for a model without displays, the named
-/// outputs) against time and draws them into a PNG offscreen.
+/// outputs) against time and draws them into a PNG offscreen (through the plot module).
 class PlotCollector {
  public:
   /// Series names, in OutputRow order.
