@@ -28,6 +28,7 @@ bondsim_add_library(dae
     src/compiler/event_lowering.cpp
     src/compiler/event_modes.cpp
     src/compiler/bipartite_matching.cpp
+    src/compiler/bond_causality.cpp
     src/compiler/structural_analysis.cpp
     src/compiler/error_control.cpp
     src/compiler/trivial_elimination.cpp

@@ -16,3 +16,9 @@ bondsim_add_gtest(derivative_causality_examples_test
   SOURCES derivative_causality_examples_test.cpp example_run.cpp
   LIBS bondsim::dae bondsim::bondgraph
   LABELS unit)
+
+# the causal strokes of every model under models/ against the rules of causality assignment
+bondsim_add_gtest(causality_test
+  SOURCES causality_test.cpp robotino_run.cpp
+  LIBS bondsim::dae bondsim::bondgraph
+  LABELS unit)

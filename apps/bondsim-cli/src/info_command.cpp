@@ -81,6 +81,14 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
         << ", \"component\": " << jsonString(s.component)
         << ", \"guess\": " << formatCsvNumber(s.initialValue) << "}";
   }
+  out << "\n  ],\n  \"causality\": [";
+  for (size_t i = 0; i < info.causality.size(); ++i) {
+    const auto& c = info.causality[i];
+    out << (i ? "," : "") << "\n    {\"component\": " << jsonString(c.component)
+        << ", \"port\": " << jsonString(c.port) << ", \"element\": " << c.element
+        << ", \"effort_in\": " << (c.effortIn ? "true" : "false")
+        << ", \"derivative\": " << (c.derivative ? "true" : "false") << "}";
+  }
   out << "\n  ],\n  \"channels\": " << jsonList(info.channels)
       << ",\n  \"outputs\": " << jsonList(info.outputs) << ",\n  \"parameters\": [";
   for (size_t i = 0; i < info.parameters.size(); ++i) {

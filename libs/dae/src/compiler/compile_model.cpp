@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "bond_causality.h"
 #include "bondsim/dae/compiled_model.h"
 #include "compile_steps.h"
 #include "compiled_data.h"
@@ -52,6 +53,9 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
     compiler::checkStructure(compiler::incidence(residuals, eqNames, unknownNames), model, origins);
   }
   log.mark("check structure");
+  // which end of each bond imposes its effort, on the system as flattened (causal strokes)
+  const compiler::CausalStructure causalStructure = compiler::captureCausalStructure(sys);
+  log.mark("match causality");
   compiler::ReducedSystem reduced =
       compiler::eliminateTrivialEquations(sys, options.eliminateTrivialEquations);
   const expr::Substitution derivatives = compiler::resolveDerivatives(sys, model);
@@ -405,6 +409,9 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.channels = d.channelNames;
   info.outputs = d.outputNames;
   info.parameters = sys.parameters;
+  info.causality = compiler::assignCausality(causalStructure, sys.bonds, indexReduction.dummyStates,
+                                             indexReduction.dummyComponents);
+  log.mark("assign causality");
   info.passes = log.passes();
   return CompiledModel(std::move(data));
 }

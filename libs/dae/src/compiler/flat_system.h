@@ -1,6 +1,7 @@
 // the flat equation system produced by flattening, before and after elimination
 #pragma once
 
+#include <bondsim/bondgraph/element_kind.h>
 #include <bondsim/bondgraph/model_error.h>
 #include <bondsim/expr/expr.h>
 
@@ -50,6 +51,23 @@ struct FlatDerivative {
   std::string component;    ///< the differentiator's path
 };
 
+/// One port element at an end of a power bond, or passed by it.
+struct FlatPortRef {
+  std::string component;  ///< component path, e.g. "Chassis.J1" (a word model's own path too)
+  std::string port;       ///< port name
+  int element = 0;        ///< element of a vector port
+  bondgraph::ElementKind kind = bondgraph::ElementKind::Word;  ///< the component's kind
+};
+
+/// A scalar power bond from the elementary component whose port points out (`from`) to the one
+/// whose port points in (`to`), through any number of word-model ports.
+struct FlatBond {
+  std::string effort;              ///< its effort unknown
+  FlatPortRef from, to;            ///< the elementary ends
+  std::vector<FlatPortRef> ports;  ///< the word-model ports it passes, from `from` on
+  std::vector<bool> fromOutside;   ///< per passed port: `from` lies outside that word model
+};
+
 /// The flat model: unknowns, equations and everything named for outputs.
 struct FlatSystem {
   std::vector<FlatUnknown> unknowns;                ///< in creation order
@@ -59,6 +77,7 @@ struct FlatSystem {
   std::vector<std::string> externals;               ///< ipc output signal slots, value 0 at start
   std::vector<ParameterValue> parameters;           ///< resolved parameters
   std::vector<FlatDerivative> derivatives;          ///< differentiator placeholders
+  std::vector<FlatBond> bonds;                      ///< every scalar power bond
   std::map<std::string, std::size_t> unknownIndex;  ///< name -> index in unknowns
 
   /// Adds an unknown and returns its variable.

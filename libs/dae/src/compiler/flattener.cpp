@@ -39,6 +39,7 @@ std::string terminalSignal(const Terminal& t) {
 struct Chain {
   int end = -1;
   std::vector<int> through;
+  std::vector<bool> startOutside;  // per passed terminal: the start lies outside its word model
 };
 
 Chain follow(const Walk& walk, int start, std::vector<bool>& usedEdge) {
@@ -56,6 +57,7 @@ Chain follow(const Walk& walk, int start, std::vector<bool>& usedEdge) {
     }
     chain.through.push_back(next);
     const bool cameFromOutside = t.outside[0] == edge;
+    chain.startOutside.push_back(cameFromOutside);
     edge = cameFromOutside ? t.inside[0] : t.outside[0];
     node = next;
   }
@@ -93,13 +95,22 @@ FlatSystem flatten(const bondgraph::Model& model, const CompileOptions& options)
         const int sign = end->port->direction == bondgraph::PowerDirection::In ? 1 : -1;
         end->owner->bonds[end->port->name][end->element] = {e, f, sign};
       }
-      for (int w : chain.through) {
-        const Terminal& p = walk.terminals[w];
+      FlatBond bond{e,
+                    {src.path, src.port->name, src.element, src.owner->component->kind},
+                    {dst.path, dst.port->name, dst.element, dst.owner->component->kind},
+                    {},
+                    {}};
+      for (std::size_t k = 0; k < chain.through.size(); ++k) {
+        const Terminal& p = walk.terminals[chain.through[k]];
         const std::string base =
             p.path + "." + elementName(p.port->name, p.port->dimension, p.element);
         sys.names.insert_or_assign(base + ".e", ev);
         sys.names.insert_or_assign(base + ".f", fv);
+        bond.ports.push_back({p.path, p.port->name, p.element});
+        // the chain was followed from t: the source end's side is t's when t is the source
+        bond.fromOutside.push_back(tIsSource == chain.startOutside[k]);
       }
+      sys.bonds.push_back(std::move(bond));
     } else {
       const std::string name = terminalSignal(src);
       const Expr v = sys.addUnknown(name, src.path);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bondsim/bondgraph/element_kind.h"
 #include "bondsim/bondgraph/model.h"
 #include "bondsim/dae/compile_options.h"
 #include "bondsim/dae/sparse_pattern.h"
@@ -36,6 +37,18 @@ struct PassTiming {
   long long work = 0;    ///< expression nodes walked plus matching entries read (machine-free)
 };
 
+/// The causality of a power bond at one port element: which end imposes the effort, i.e. where
+/// the bond's causal stroke is drawn.
+struct PortCausality {
+  std::string component;  ///< component path, e.g. "Chassis.J1" (a word model's own path too)
+  std::string port;       ///< port name
+  int element = 0;        ///< element of a vector port
+  bondgraph::ElementKind kind = bondgraph::ElementKind::Word;  ///< the component's kind
+  std::size_t bond = 0;     ///< the scalar bond (entries of one bond share it)
+  bool effortIn = false;    ///< the effort is imposed on the component here: the stroke's end
+  bool derivative = false;  ///< the component is a storage element in derivative causality
+};
+
 /// Counts and lists for `bondsim-cli info`.
 struct ModelInfo {
   std::size_t differentialEquations = 0;       ///< n: states seen by IDA
@@ -62,6 +75,7 @@ struct ModelInfo {
   std::vector<std::string> outputs;        ///< named outputs, CSV order
   std::vector<ParameterValue> parameters;  ///< every parameter with its final value
   std::vector<PassTiming> passes;          ///< the compiler's passes, in order
+  std::vector<PortCausality> causality;    ///< both ends (and word-model ports) of every bond
 };
 
 /// The flat, read-only, index-addressed DAE compiled from a bond-graph model: unknowns
