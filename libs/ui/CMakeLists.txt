@@ -6,7 +6,12 @@ bondsim_add_library(ui
     src/vtk_widget.cpp
     src/plot_style.cpp
     src/plot_image.cpp
+    src/plot_axes.cpp
+    src/plot_csv.cpp
+    src/plot_hover.cpp
+    src/plot_readout.cpp
     src/plot_widget.cpp
+    src/widget_export.cpp
     src/recent_files.cpp
     include/bondsim/ui/plot_widget.h
     include/bondsim/ui/vtk_widget.h
@@ -16,5 +21,5 @@ vtk_module_autoinit(TARGETS bondsim_ui MODULES ${VTK_LIBRARIES})
 # qt's "#warning ... not compatible with GLEW" cannot be silenced by a pragma in gcc 12
 set_source_files_properties(src/vtk_widget.cpp PROPERTIES COMPILE_OPTIONS -Wno-cpp)
 # the live plot widget of the modeller
-target_link_libraries(bondsim_ui PUBLIC Qt6::Charts)
+target_link_libraries(bondsim_ui PUBLIC Qt6::Charts PRIVATE Qt6::Svg)
 bondsim_keep_gl_driver_loaded(bondsim_ui)

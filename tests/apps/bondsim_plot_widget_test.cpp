@@ -1,5 +1,7 @@
-// the live plot widget of libs/ui: points, zoom, PNG and CSV export, legend, colours, ticks
+// the live plot widget of libs/ui: points, zoom, PNG, SVG, PDF and CSV export, legend,
+// colours, ticks, one y axis per unit, the hover read-out, the palette
 #include <QChart>
+#include <QChartView>
 #include <QFile>
 #include <QImage>
 #include <QLineSeries>
@@ -7,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
+#include <QXmlStreamReader>
 #include <clocale>
 #include <cmath>
 #include <set>
@@ -199,6 +202,167 @@ class PlotWidgetTest : public QObject {
     QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
                  std::abs(mantissa - 5) < 1e-9,
              qPrintable(QString::number(step)));
+  }
+
+  // curves of different units get axes of their own, each scaled to its curves only
+  void oneAxisPerUnit() {
+    PlotWidget plot;
+    plot.resize(700, 400);
+    PlotData data;
+    data.xLabel = "time [s]";
+    data.series = {{"Xc", {0, 1}, {0, 2}},
+                   {"phi", {0, 1}, {0, 300}},
+                   {"Yc", {0, 1}, {-1, 1}},
+                   {"omega1", {0, 1}, {-0.01, 0.01}},
+                   {"anything", {0, 1}, {50, 60}}};
+    const char* units[] = {"m", "rad", "m", "rad/s", ""};
+    for (int i = 0; i < 5; ++i) data.series[i].unit = units[i];
+    plot.setData(data);
+    QCOMPARE(plot.yAxes().size(), std::size_t(4));
+    QCOMPARE(plot.chart()->axes(Qt::Vertical).size(), 4);
+    QCOMPARE(plot.axisOfSeries(0), 0);
+    QCOMPARE(plot.axisOfSeries(2), 0);
+    QCOMPARE(plot.axisOfSeries(1), 1);
+    QCOMPARE(plot.axisOfSeries(3), 2);
+    QCOMPARE(plot.axisOfSeries(4), 3);
+    QCOMPARE(plot.axisOfSeries(9), -1);
+    for (int i = 0; i < 5; ++i)
+      QVERIFY(plot.chart()->series().at(i)->attachedAxes().contains(
+          plot.yAxes()[plot.axisOfSeries(i)]));
+    QCOMPARE(plot.yAxes()[0]->titleText(), QString("Xc, Yc [m]"));
+    QCOMPARE(plot.yAxes()[3]->titleText(), QString("anything (unit unknown)"));
+    QCOMPARE(plot.yAxes()[0]->alignment(), Qt::AlignLeft);
+    QCOMPARE(plot.yAxes()[1]->alignment(), Qt::AlignRight);
+    // each axis covers its own curves: metres are not squashed by radians
+    QVERIFY(plot.yAxes()[0]->min() <= -1 && plot.yAxes()[0]->max() >= 2);
+    QVERIFY(plot.yAxes()[0]->max() < 10);
+    QVERIFY(plot.yAxes()[1]->max() >= 300);
+    QVERIFY(plot.yAxes()[2]->max() < 1);
+    QCOMPARE(plot.legend()->item(3)->text(), QString("omega1 [rad/s]"));
+    QCOMPARE(plot.legend()->item(4)->text(), QString("anything"));
+    // fewer units: fewer axes
+    data.series.resize(2);
+    plot.setData(data);
+    QCOMPARE(plot.chart()->axes(Qt::Vertical).size(), 2);
+  }
+
+  // over the plot area a crosshair follows the mouse and the read-out names each shown curve's
+  // value at the cursor's time; outside it both go
+  void hoverReadsOutValues() {
+    PlotWidget plot;
+    plot.resize(600, 400);
+    PlotData data;
+    data.xLabel = "time [s]";
+    data.series = {{"up", {0, 10}, {0, 100}}, {"down", {0, 10}, {10, 0}}, {"off", {0, 10}, {5, 5}}};
+    data.series[0].unit = "m";
+    plot.setData(data);
+    plot.setSeriesVisible(2, false);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QChart* chart = plot.chart();
+    QTRY_VERIFY(chart->plotArea().width() > 100);
+    const QPointF at = chart->mapToPosition(QPointF(4, 40), chart->series().at(0));
+    const QPoint pos = plot.view()->mapFromScene(chart->mapToScene(at));
+    QVERIFY(!plot.isCrosshairShown());
+    QTest::mouseMove(plot.view()->viewport(), pos);
+    QTRY_VERIFY_WITH_TIMEOUT(plot.isCrosshairShown(), 10000);
+    const QStringList lines = plot.hoverText().split('\n');
+    QCOMPARE(lines.size(), 3);  // the time, then "up" and "down"; "off" is hidden
+    QVERIFY2(lines[0].startsWith("time [s] = "), qPrintable(lines[0]));
+    const double t = lines[0].mid(11).toDouble();
+    QVERIFY2(std::abs(t - 4) < 0.1, qPrintable(lines[0]));
+    QVERIFY2(lines[1].startsWith("up = ") && lines[1].endsWith(" m"), qPrintable(lines[1]));
+    QVERIFY(std::abs(lines[1].mid(5).chopped(2).toDouble() - 10 * t) < 1e-2);
+    QVERIFY(std::abs(lines[2].mid(7).toDouble() - (10 - t)) < 1e-3);
+    auto* label = plot.view()->viewport()->findChild<QWidget*>("readout");
+    QVERIFY(label != nullptr && label->isVisible());
+    // outside the plot area: nothing
+    QTest::mouseMove(plot.view()->viewport(), QPoint(2, 2));
+    QTRY_VERIFY_WITH_TIMEOUT(!plot.isCrosshairShown(), 10000);
+    QCOMPARE(plot.hoverText(), QString());
+    QCOMPARE(plot.hoverAt(QPoint(2, 2)), QString());
+    QVERIFY(plot.hoverAt(pos).startsWith("time [s] = "));
+  }
+
+  // SVG and PDF export: the SVG parses and names the curves, the PDF is a PDF; bad paths are
+  // named in the error
+  void exportsSvgAndPdf() {
+    QTemporaryDir dir;
+    PlotWidget plot;
+    plot.resize(500, 320);
+    PlotData data;
+    data.title = "Wheel speeds";
+    data.series = {{"omega1", {0, 1, 2}, {0, 1, 0}}, {"omega2", {0, 1, 2}, {1, 0, 1}}};
+    plot.setData(data);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.exportSvg(dir.filePath("p.svg"));
+    QFile svg(dir.filePath("p.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QByteArray text = svg.readAll();
+    QXmlStreamReader xml(text);
+    int elements = 0;
+    QString root;
+    while (!xml.atEnd()) {
+      if (xml.readNext() == QXmlStreamReader::StartElement && elements++ == 0)
+        root = xml.name().toString();
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QCOMPARE(root, QString("svg"));
+    QVERIFY(elements > 20);
+    QVERIFY(text.contains("omega2"));
+    QVERIFY(text.contains("Wheel speeds"));
+    plot.exportPdf(dir.filePath("p.pdf"));
+    QFile pdf(dir.filePath("p.pdf"));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf.readAll();
+    QVERIFY(bytes.startsWith("%PDF-"));
+    QVERIFY(bytes.size() > 1000);
+    QVERIFY(bytes.contains("%%EOF"));
+    for (const char* bad : {"missing/p.svg", "missing/p.pdf"}) {
+      try {
+        const QString file = dir.filePath(bad);
+        file.endsWith(".svg") ? plot.exportSvg(file) : plot.exportPdf(file);
+        QFAIL("no error");
+      } catch (const std::runtime_error& e) {
+        QVERIFY2(QString(e.what()).contains(bad), e.what());
+      }
+    }
+  }
+
+  // a dark palette gives a dark plot with light text: nothing stays black on white
+  void followsThePalette() {
+    PlotWidget plot;
+    plot.resize(500, 320);
+    PlotData data;
+    data.title = "dark";
+    data.series = {{"a", {0, 1}, {0, 1}}, {"b", {0, 1}, {1, 0}}};
+    plot.setData(data);
+    QPalette dark;
+    dark.setColor(QPalette::Base, QColor(30, 30, 34));
+    dark.setColor(QPalette::Window, QColor(40, 40, 44));
+    dark.setColor(QPalette::Text, QColor(230, 230, 230));
+    dark.setColor(QPalette::WindowText, QColor(230, 230, 230));
+    plot.setPalette(dark);
+    QCOMPARE(plot.chart()->backgroundBrush().color(), QColor(30, 30, 34));
+    QCOMPARE(plot.chart()->titleBrush().color(), QColor(230, 230, 230));
+    for (QAbstractAxis* axis : plot.chart()->axes()) {
+      QCOMPARE(axis->labelsBrush().color(), QColor(230, 230, 230));
+      QCOMPARE(axis->titleBrush().color(), QColor(230, 230, 230));
+      QVERIFY(axis->gridLineColor().lightness() < 100);
+    }
+    QCOMPARE(plot.legend()->item(0)->foreground().color(), QColor(230, 230, 230));
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    const QImage image = plot.grab().toImage();
+    QVERIFY(QColor(image.pixel(4, image.height() / 2)).lightness() < 60);
+    // and back to a light one
+    QPalette light;
+    light.setColor(QPalette::Base, Qt::white);
+    light.setColor(QPalette::Text, Qt::black);
+    plot.setPalette(light);
+    QCOMPARE(plot.chart()->backgroundBrush().color(), QColor(Qt::white));
+    QCOMPARE(plot.chart()->axes().front()->labelsBrush().color(), QColor(Qt::black));
   }
 };
 

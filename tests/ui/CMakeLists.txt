@@ -7,3 +7,9 @@ bondsim_add_gtest(ui_plot_image_test
   SOURCES plot_image_test.cpp
   LIBS bondsim::ui
   LABELS unit)
+
+# the plots' pieces without a window: one y axis per unit, the hover read-out
+bondsim_add_gtest(ui_plot_axes_test
+  SOURCES plot_axes_test.cpp plot_readout_test.cpp
+  LIBS bondsim::ui
+  LABELS unit)

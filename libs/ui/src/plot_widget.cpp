@@ -11,27 +11,25 @@
 #include <QSaveFile>
 #include <QValueAxis>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
+#include "bondsim/ui/plot_axes.h"
+#include "bondsim/ui/plot_csv.h"
+#include "bondsim/ui/plot_readout.h"
 #include "bondsim/ui/plot_style.h"
+#include "bondsim/ui/widget_export.h"
+#include "plot_hover.h"
 
 namespace bondsim::ui {
 
 namespace {
 
-// locale-independent shortest text of a number
-QString numberText(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return QString::fromLatin1(buf, static_cast<int>(r.ptr - buf));
-}
-
-QString csvField(const std::string& s) {
-  QString q = QString::fromStdString(s);
-  if (q.contains(',') || q.contains('"')) q = '"' + q.replace("\"", "\"\"") + '"';
-  return q;
+// `a` moved towards `b` by `t` (0-1)
+QColor mix(const QColor& a, const QColor& b, double t) {
+  return QColor::fromRgbF(static_cast<float>(a.redF() + t * (b.redF() - a.redF())),
+                          static_cast<float>(a.greenF() + t * (b.greenF() - a.greenF())),
+                          static_cast<float>(a.blueF() + t * (b.blueF() - a.blueF())));
 }
 
 }  // namespace
@@ -41,15 +39,12 @@ PlotWidget::PlotWidget(QWidget* parent)
       chart_(new QChart),
       view_(new QChartView(chart_)),
       xAxis_(new QValueAxis),
-      yAxis_(new QValueAxis),
-      legend_(new QListWidget) {
+      legend_(new QListWidget),
+      hover_(nullptr) {
   chart_->addAxis(xAxis_, Qt::AlignBottom);
-  chart_->addAxis(yAxis_, Qt::AlignLeft);
-  for (QValueAxis* axis : {xAxis_, yAxis_}) {
-    axis->setTickType(QValueAxis::TicksDynamic);
-    axis->setTickAnchor(0.0);
-    connect(axis, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
-  }
+  xAxis_->setTickType(QValueAxis::TicksDynamic);
+  xAxis_->setTickAnchor(0.0);
+  connect(xAxis_, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
   // our own legend lists every curve, however many, and toggles them
   chart_->legend()->hide();
   view_->setRubberBand(QChartView::RectangleRubberBand);
@@ -62,6 +57,26 @@ PlotWidget::PlotWidget(QWidget* parent)
   connect(legend_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
     const int i = legend_->row(item);
     setSeriesVisible(i, !isSeriesVisible(i));
+  });
+  // the read-out: the x under the cursor, from the x axis's range over the plot area
+  hover_ = new PlotHover(view_, [this](QPointF at) {
+    const QRectF area = chart_->plotArea();
+    const double x = xAxis_->min() + (at.x() - area.left()) / std::max(area.width(), 1.0) *
+                                         (xAxis_->max() - xAxis_->min());
+    std::vector<bool> shown;
+    for (std::size_t i = 0; i < series_.size(); ++i) shown.push_back(series_[i]->isVisible());
+    if (data_.equalAspect) {
+      // a path: x and y of the cursor (time is not an axis here)
+      const double y = yAxes_.front()->max() - (at.y() - area.top()) /
+                                                   std::max(area.height(), 1.0) *
+                                                   (yAxes_.front()->max() - yAxes_.front()->min());
+      return QString("%1 = %2\n%3 = %4")
+          .arg(QString::fromStdString(data_.xLabel.empty() ? "x" : data_.xLabel))
+          .arg(x, 0, 'g', 4)
+          .arg(QString::fromStdString(data_.yLabel.empty() ? "y" : data_.yLabel))
+          .arg(y, 0, 'g', 4);
+    }
+    return readoutText(data_, shown, x);
   });
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -77,6 +92,34 @@ PlotWidget::PlotWidget(QWidget* parent)
       return;
     rescale();
   });
+  rebuildSeries();
+  applyPalette();
+}
+
+void PlotWidget::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::PaletteChange) applyPalette();
+}
+
+void PlotWidget::applyPalette() {
+  // Qt Charts draws in its own light theme: take the widget's palette instead
+  const QPalette& p = palette();
+  const QColor base = p.color(QPalette::Base), text = p.color(QPalette::Text);
+  chart_->setBackgroundBrush(base);
+  chart_->setPlotAreaBackgroundVisible(false);
+  chart_->setTitleBrush(text);
+  view_->setBackgroundBrush(base);
+  std::vector<QValueAxis*> axes = yAxes_;
+  axes.push_back(xAxis_);
+  for (QValueAxis* axis : axes) {
+    axis->setLabelsBrush(text);
+    axis->setTitleBrush(text);
+    axis->setLinePenColor(mix(base, text, 0.5));
+    axis->setGridLineColor(mix(base, text, 0.15));
+  }
+  legend_->setPalette(p);
+  for (int i = 0; i < legend_->count(); ++i) styleEntry(i);
+  hover_->applyPalette();
 }
 
 void PlotWidget::setData(const PlotData& plot) {
@@ -123,24 +166,43 @@ void PlotWidget::rebuildSeries() {
   shown_.assign(data_.series.size(), 0);
   chart_->setTitle(QString::fromStdString(data_.title));
   xAxis_->setTitleText(QString::fromStdString(data_.xLabel));
-  yAxis_->setTitleText(QString::fromStdString(data_.yLabel));
+  // one y axis per unit, left, right, left...; the axes there are kept
+  const AxisGroups groups = groupByUnit(data_);
+  axisOf_ = groups.axisOf;
+  while (yAxes_.size() > groups.units.size()) {
+    chart_->removeAxis(yAxes_.back());
+    delete yAxes_.back();
+    yAxes_.pop_back();
+  }
+  while (yAxes_.size() < groups.units.size()) {
+    auto* axis = new QValueAxis;
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    chart_->addAxis(axis, yAxes_.size() % 2 == 0 ? Qt::AlignLeft : Qt::AlignRight);
+    connect(axis, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
+    yAxes_.push_back(axis);
+  }
+  for (std::size_t a = 0; a < yAxes_.size(); ++a)
+    yAxes_[a]->setTitleText(QString::fromStdString(axisTitle(data_, groups, static_cast<int>(a))));
   legend_->clear();
   int widest = 0;
-  for (const auto& s : data_.series) {
+  for (std::size_t i = 0; i < data_.series.size(); ++i) {
+    const PlotSeries& s = data_.series[i];
     auto* line = new QLineSeries;
     const QString name = QString::fromStdString(s.name);
     line->setName(name);
-    line->setPen(seriesPen(series_.size(), 1.6));
+    line->setPen(seriesPen(s.colour >= 0 ? static_cast<std::size_t>(s.colour) : i, 1.6));
     chart_->addSeries(line);
     line->attachAxis(xAxis_);
-    line->attachAxis(yAxis_);
+    line->attachAxis(yAxes_[axisOf_[i]]);
     series_.push_back(line);
-    legend_->addItem(name);
+    legend_->addItem(s.unit.empty() ? name : name + " [" + QString::fromStdString(s.unit) + "]");
     styleEntry(static_cast<int>(series_.size()) - 1);
-    widest = std::max(widest, legend_->fontMetrics().horizontalAdvance(name));
+    widest = std::max(widest, legend_->fontMetrics().horizontalAdvance(legend_->item(i)->text()));
   }
   legend_->setFixedWidth(std::min(widest + 60, 220));
   legend_->setVisible(!series_.empty());
+  if (hover_ != nullptr) applyPalette();
   refresh();
 }
 
@@ -151,8 +213,9 @@ void PlotWidget::styleEntry(int i) {
   mark.fill(Qt::transparent);
   QPainter painter(&mark);
   painter.setRenderHint(QPainter::Antialiasing);
-  QPen pen = seriesPen(static_cast<std::size_t>(i), 2.5);
-  if (!shown) pen.setColor(QColor(200, 200, 200));
+  const int colour = data_.series[i].colour;
+  QPen pen = seriesPen(static_cast<std::size_t>(colour >= 0 ? colour : i), 2.5);
+  if (!shown) pen.setColor(legend_->palette().color(QPalette::Disabled, QPalette::Text));
   painter.setPen(pen);
   painter.drawLine(QPointF(1, 6), QPointF(27, 6));
   painter.end();
@@ -175,7 +238,24 @@ void PlotWidget::setSeriesVisible(int i, bool visible) {
 }
 
 double PlotWidget::tickStep(Qt::Orientation axis) const {
-  return (axis == Qt::Horizontal ? xAxis_ : yAxis_)->tickInterval();
+  return (axis == Qt::Horizontal ? xAxis_ : yAxes_.front())->tickInterval();
+}
+
+int PlotWidget::axisOfSeries(int series) const {
+  return series >= 0 && series < static_cast<int>(axisOf_.size()) ? axisOf_[series] : -1;
+}
+
+QString PlotWidget::hoverAt(QPoint pos) {
+  hover_->showAt(pos);
+  return hover_->text();
+}
+
+QString PlotWidget::hoverText() const {
+  return hover_->text();
+}
+
+bool PlotWidget::isCrosshairShown() const {
+  return hover_->isShown();
 }
 
 void PlotWidget::updateTicks() {
@@ -184,7 +264,9 @@ void PlotWidget::updateTicks() {
   const QRectF area = chart_->plotArea();
   const int across = area.width() > 1 ? std::clamp(static_cast<int>(area.width() / 55), 4, 8) : 8;
   const int up = area.height() > 1 ? std::clamp(static_cast<int>(area.height() / 45), 4, 6) : 6;
-  for (QValueAxis* axis : {xAxis_, yAxis_}) {
+  std::vector<QValueAxis*> axes = yAxes_;
+  axes.push_back(xAxis_);
+  for (QValueAxis* axis : axes) {
     const double step = niceStep(axis->min(), axis->max(), axis == xAxis_ ? across : up);
     if (step <= 0) continue;
     if (axis->tickInterval() != step) axis->setTickInterval(step);
@@ -194,10 +276,15 @@ void PlotWidget::updateTicks() {
 }
 
 void PlotWidget::rescale() {
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (std::size_t i = 0; i < data_.series.size(); ++i) {
-    if (i < series_.size() && !series_[i]->isVisible()) continue;
+  // x over every shown curve, y over the shown curves of each axis
+  const std::size_t axes = yAxes_.size();
+  double x0 = INFINITY, x1 = -INFINITY;
+  std::vector<double> lo(axes, INFINITY), hi(axes, -INFINITY);
+  for (std::size_t i = 0; i < data_.series.size() && i < series_.size(); ++i) {
+    if (!series_[i]->isVisible()) continue;
     const PlotSeries& s = data_.series[i];
+    double& y0 = lo[axisOf_[i]];
+    double& y1 = hi[axisOf_[i]];
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
       x0 = std::min(x0, s.x[k]);
@@ -206,11 +293,16 @@ void PlotWidget::rescale() {
       y1 = std::max(y1, s.y[k]);
     }
   }
-  if (!(x0 <= x1)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (!(x0 <= x1)) x0 = 0, x1 = 1;
   if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
-  if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
+  for (std::size_t a = 0; a < axes; ++a) {
+    if (!(lo[a] <= hi[a])) lo[a] = 0, hi[a] = 1;
+    if (hi[a] - lo[a] < 1e-12) lo[a] -= 0.5, hi[a] += 0.5;
+  }
   if (data_.equalAspect) {
     // the same units per pixel on both axes, centred on the data, with 4 % room around it
+    double& y0 = lo.front();
+    double& y1 = hi.front();
     const double mx = 0.04 * (x1 - x0), my = 0.04 * (y1 - y0);
     x0 -= mx, x1 += mx, y0 -= my, y1 += my;
     const QRectF area = chart_->plotArea();
@@ -220,17 +312,20 @@ void PlotWidget::rescale() {
     const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
     x0 = cx - 0.5 * scale * w, x1 = cx + 0.5 * scale * w;
     y0 = cy - 0.5 * scale * h, y1 = cy + 0.5 * scale * h;
-  }
-  if (!data_.equalAspect) {
+  } else {
     // a little room above and below, out to whole ticks
-    const double my = 0.05 * (y1 - y0);
-    y0 -= my, y1 += my;
-    const double step = niceStep(y0, y1, 6);
-    if (step > 0) y0 = std::floor(y0 / step + 1e-9) * step, y1 = std::ceil(y1 / step - 1e-9) * step;
+    for (std::size_t a = 0; a < axes; ++a) {
+      const double my = 0.05 * (hi[a] - lo[a]);
+      lo[a] -= my, hi[a] += my;
+      const double step = niceStep(lo[a], hi[a], 6);
+      if (step > 0)
+        lo[a] = std::floor(lo[a] / step + 1e-9) * step,
+        hi[a] = std::ceil(hi[a] / step - 1e-9) * step;
+    }
   }
   rescaling_ = true;
   xAxis_->setRange(x0, x1);
-  yAxis_->setRange(y0, y1);
+  for (std::size_t a = 0; a < axes; ++a) yAxes_[a]->setRange(lo[a], hi[a]);
   rescaling_ = false;
   updateTicks();
 }
@@ -244,43 +339,25 @@ void PlotWidget::resetZoom() {
   rescale();
 }
 
+void PlotWidget::exportSvg(const QString& file) {
+  hover_->hide();
+  writeWidgetSvg(*this, file, QString::fromStdString(data_.title));
+}
+
+void PlotWidget::exportPdf(const QString& file) {
+  hover_->hide();
+  writeWidgetPdf(*this, file, QString::fromStdString(data_.title));
+}
+
 void PlotWidget::exportPng(const QString& file) const {
+  hover_->hide();
   const QPixmap picture = const_cast<PlotWidget*>(this)->grab();
   if (picture.isNull() || !picture.save(file, "PNG"))
     throw std::runtime_error("cannot write the plot picture '" + file.toStdString() + "'");
 }
 
 QString PlotWidget::csvText() const {
-  bool sharedX = !data_.series.empty();
-  for (const auto& s : data_.series) sharedX = sharedX && s.x == data_.series.front().x;
-  QString text;
-  if (sharedX) {
-    text += csvField(data_.xLabel.empty() ? "x" : data_.xLabel);
-    for (const auto& s : data_.series) text += ',' + csvField(s.name);
-    text += '\n';
-    for (std::size_t k = 0; k < data_.series.front().x.size(); ++k) {
-      text += numberText(data_.series.front().x[k]);
-      for (const auto& s : data_.series) text += ',' + numberText(s.y[k]);
-      text += '\n';
-    }
-    return text;
-  }
-  // curves on their own abscissae: one x/y column pair each
-  std::size_t rows = 0;
-  for (const auto& s : data_.series) {
-    text += (text.isEmpty() ? "" : ",") + csvField(s.name + ".x") + ',' + csvField(s.name + ".y");
-    rows = std::max(rows, s.x.size());
-  }
-  text += '\n';
-  for (std::size_t k = 0; k < rows; ++k) {
-    QStringList cells;
-    for (const auto& s : data_.series) {
-      cells << (k < s.x.size() ? numberText(s.x[k]) : QString());
-      cells << (k < s.y.size() ? numberText(s.y[k]) : QString());
-    }
-    text += cells.join(',') + '\n';
-  }
-  return text;
+  return plotCsv(data_);
 }
 
 void PlotWidget::exportCsv(const QString& file) const {

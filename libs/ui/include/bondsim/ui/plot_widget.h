@@ -8,6 +8,7 @@
 #include "bondsim/ui/plot_data.h"
 
 class QChart;
+class QEvent;
 class QChartView;
 class QLineSeries;
 class QListWidget;
@@ -16,11 +17,16 @@ class QValueAxis;
 
 namespace bondsim::ui {
 
+class PlotHover;
+
 /// A live plot of one or more curves on Qt Charts: points are appended while a run goes on,
-/// the view zooms with a rubber band (and the wheel), and the data export as PNG and CSV.
-/// Beside the chart a legend lists every curve by name in its colour and line style (a
-/// qualitative palette of 10, dashed and dotted past 10); a click on an entry hides or shows
-/// that curve, and the axes follow the curves shown. Ticks fall on 1, 2 or 5 x 10^k.
+/// the view zooms with a rubber band (and the wheel), and the plot exports as PNG, SVG, PDF
+/// and CSV. Beside the chart a legend lists every curve by name in its colour and line style
+/// (a qualitative palette of 10, dashed and dotted past 10); a click on an entry hides or shows
+/// that curve, and the axes follow the curves shown. Curves of different units get y axes of
+/// their own (left, right, left...; see groupByUnit). Ticks fall on 1, 2 or 5 x 10^k. Over
+/// the plot area a crosshair follows the mouse and a read-out gives each shown curve's value
+/// at the cursor's x. The colours follow the widget's palette (a dark palette gives a dark plot).
 class PlotWidget : public QWidget {
   Q_OBJECT
 
@@ -43,6 +49,10 @@ class PlotWidget : public QWidget {
   void resetZoom();
   /// Writes the widget as a PNG picture; throws std::runtime_error naming the file on failure.
   void exportPng(const QString& file) const;
+  /// Writes the plot as drawn as an SVG picture; throws std::runtime_error naming the file.
+  void exportSvg(const QString& file);
+  /// Writes the plot as drawn as a one-page PDF; throws std::runtime_error naming the file.
+  void exportPdf(const QString& file);
   /// Writes the curves as CSV ("x,<name>..." for curves sharing x, else x/y column pairs);
   /// throws std::runtime_error naming the file on failure.
   void exportCsv(const QString& file) const;
@@ -56,10 +66,27 @@ class PlotWidget : public QWidget {
   bool isSeriesVisible(int series) const;
   /// Shows or hides curve `series` (what a click on its legend entry does) and rescales.
   void setSeriesVisible(int series, bool visible);
-  /// The distance between ticks on the x (Qt::Horizontal) or y axis.
+  /// The distance between ticks on the x (Qt::Horizontal) or first y axis.
   double tickStep(Qt::Orientation axis) const;
+  /// The y axes, one per unit (see groupByUnit), in order.
+  const std::vector<QValueAxis*>& yAxes() const { return yAxes_; }
+  /// The index into yAxes() of curve `series` (-1 for an index out of range).
+  int axisOfSeries(int series) const;
+  /// The hover read-out for the viewport position `pos` of the chart view (px), as the mouse
+  /// shows it; "" outside the plot area.
+  QString hoverAt(QPoint pos);
+  /// The read-out shown now ("" when the mouse is not over the plot area).
+  QString hoverText() const;
+  /// Whether the crosshair is shown.
+  bool isCrosshairShown() const;
+  /// The chart view (its viewport takes the mouse).
+  QChartView* view() const { return view_; }
+
+ protected:
+  void changeEvent(QEvent* event) override;
 
  private:
+  void applyPalette();
   void rebuildSeries();
   void rescale();
   void updateTicks();
@@ -70,9 +97,11 @@ class PlotWidget : public QWidget {
   QChart* chart_;
   QChartView* view_;
   QValueAxis* xAxis_;
-  QValueAxis* yAxis_;
+  std::vector<QValueAxis*> yAxes_;
+  std::vector<int> axisOf_;  ///< y axis of each curve
   std::vector<QLineSeries*> series_;
   QListWidget* legend_;
+  PlotHover* hover_;
   QRectF lastArea_;         ///< plot area of the last equal-aspect rescale, px
   bool rescaling_ = false;  ///< guards against re-entry from plotAreaChanged
 };
