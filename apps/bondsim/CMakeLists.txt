@@ -9,6 +9,7 @@ add_library(bondsim_modeller_app STATIC
   src/diagram_export.cpp
   src/diagram_scene.cpp
   src/diagram_view.cpp
+  src/display_info.cpp
   src/document_path.cpp
   src/document_port_item.cpp
   src/document_tab.cpp
@@ -27,7 +28,9 @@ add_library(bondsim_modeller_app STATIC
   src/plot_panel.cpp
   src/run_dialog.cpp
   src/run_panel.cpp
+  src/run_variables.cpp
   src/simulation_worker.cpp
+  src/variables_browser.cpp
   src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets Qt6::Svg bondsim::bondgraph bondsim::diagram bondsim::dae

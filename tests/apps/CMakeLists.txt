@@ -160,6 +160,12 @@ bondsim_add_qtest(bondsim_editor_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# the variables browser: a run's variables by component, check boxes choosing the curves
+bondsim_add_qtest(bondsim_variables_test
+  SOURCES bondsim_variables_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim_plot_widget_test
   SOURCES bondsim_plot_widget_test.cpp
   LIBS bondsim::ui

@@ -26,6 +26,21 @@ TEST(PlotAxes, CurvesOfDifferentUnitsNeverShareAnAxis) {
   EXPECT_EQ(axisTitle(plot, g, 4), "");
 }
 
+TEST(PlotAxes, WithoutUnitsTheQuantityGroups) {
+  PlotData plot;
+  plot.series = {curve("omega1", ""), curve("Xc", ""), curve("omega2", ""), curve("F", "")};
+  plot.series[0].quantity = plot.series[2].quantity = "flow";
+  plot.series[3].quantity = "effort";
+  const AxisGroups g = groupByUnit(plot);
+  EXPECT_EQ(g.axisOf, (std::vector<int>{0, 1, 0, 2}));
+  EXPECT_EQ(axisTitle(plot, g, 0), "omega1, omega2 (flow, unit unknown)");
+  EXPECT_EQ(axisTitle(plot, g, 1), "Xc (unit unknown)");
+  EXPECT_EQ(axisTitle(plot, g, 2), "F (effort, unit unknown)");
+  // a known unit wins over the quantity
+  plot.series[2].unit = "rad/s";
+  EXPECT_EQ(groupByUnit(plot).axisOf, (std::vector<int>{0, 1, 2, 3}));
+}
+
 TEST(PlotAxes, OneAxisOfUnknownUnitKeepsTheLabel) {
   PlotData plot;
   plot.yLabel = "voltage [V]";

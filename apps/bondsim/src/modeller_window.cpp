@@ -36,6 +36,7 @@
 #include "plot_panel.h"
 #include "port_edits.h"
 #include "run_panel.h"
+#include "variables_browser.h"
 
 namespace bondsim::modeller {
 
@@ -70,10 +71,12 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     addDockWidget(area, d);
     return d;
   };
-  QDockWidget* docks[] = {dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
-                          dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
-                          dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
-                          dock(tr("Plots"), plots_, Qt::RightDockWidgetArea)};
+  QDockWidget* docks[] = {
+      dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
+      dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
+      dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
+      dock(tr("Plots"), plots_, Qt::RightDockWidgetArea),
+      dock(tr("Variables"), plots_->variablesBrowser(), Qt::LeftDockWidgetArea)};
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
     // a part chosen without a place goes to the free spot nearest the middle of the view
     if (DocumentTab* t = currentTab()) {

@@ -5,37 +5,28 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <functional>
+#include <cmath>
 #include <map>
 
 #include "bondsim/ui/plot_widget.h"
-#include "model_document.h"
+#include "variables_browser.h"
 
 namespace bondsim::modeller {
 
 using bondgraph::ElementKind;
 
-std::vector<DisplayInfo> collectDisplays(const ModelDocument& doc) {
-  std::vector<DisplayInfo> out;
-  std::function<void(const DocumentPath&, int)> walk = [&](const DocumentPath& path, int depth) {
-    const bondgraph::Document* d = doc.document(path);
-    if (d == nullptr || depth > 64) return;
-    for (const auto& c : d->components) {
-      DocumentPath p = path;
-      p.push_back(c.name);
-      if (c.kind == ElementKind::XTPlot || c.kind == ElementKind::XYPlot) {
-        const std::string* title = c.property("title");
-        out.push_back({pathText(p), c.kind, title != nullptr ? *title : std::string()});
-      }
-      if (c.kind == ElementKind::Word) walk(p, depth + 1);
-    }
-  };
-  walk({}, 0);
-  return out;
+PlotPanel::PlotPanel(QWidget* parent) : QTabWidget(parent), browser_(new VariablesBrowser) {
+  setDocumentMode(true);
+  connect(browser_, &VariablesBrowser::variableToggled, this,
+          [this](int variable, bool shown) { choose(variable, shown); });
 }
 
-PlotPanel::PlotPanel(QWidget* parent) : QTabWidget(parent) {
-  setDocumentMode(true);
+VariablesBrowser* PlotPanel::variablesBrowser() const {
+  return browser_;
+}
+
+PlotPanel::~PlotPanel() {
+  if (browser_ != nullptr && browser_->parent() == nullptr) delete browser_;
 }
 
 namespace {
@@ -51,11 +42,12 @@ ui::PlotWidget* addPlotTab(QTabWidget* tabs, const QString& name) {
   bar->addAction(QObject::tr("Zoom in"), plot, [plot] { plot->zoomBy(1.5); });
   bar->addAction(QObject::tr("Zoom out"), plot, [plot] { plot->zoomBy(1 / 1.5); });
   bar->addAction(QObject::tr("Show all"), plot, [plot] { plot->resetZoom(); });
-  bar->addAction(QObject::tr("Export PNG..."), plot, [plot, name] {
+  bar->addAction(QObject::tr("Export picture..."), plot, [plot, name] {
     const QString file = QFileDialog::getSaveFileName(
-        plot, QObject::tr("Export plot"), name + ".png", QObject::tr("PNG pictures (*.png)"));
+        plot, QObject::tr("Export plot"), name + ".png",
+        QObject::tr("PNG pictures (*.png);;SVG pictures (*.svg);;PDF documents (*.pdf)"));
     try {
-      if (!file.isEmpty()) plot->exportPng(file);
+      if (!file.isEmpty()) plot->exportPicture(file);
     } catch (const std::exception& e) {
       QMessageBox::warning(plot, QObject::tr("Export"), e.what());
     }
@@ -80,7 +72,8 @@ ui::PlotWidget* addPlotTab(QTabWidget* tabs, const QString& name) {
 std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
                              const std::vector<std::string>& channels,
                              const std::vector<std::string>& outputs,
-                             const std::vector<OutputPair>& xy) {
+                             const std::vector<OutputPair>& xy,
+                             const std::vector<OutputPlace>& places) {
   while (count() > 0) {
     QWidget* w = widget(0);
     removeTab(0);
@@ -88,25 +81,22 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   }
   curves_.clear();
   named_.clear();
+  chosenPlot_ = nullptr;
+  variables_ = runVariables(displays, places, channels, outputs);
+  times_.clear();
+  columns_.assign(variables_.size(), {});
+  chosen_.clear();
   int ownXY = -1;  // the tab of the model's first x-y display: the one shown first
   // channels are "<display>.<input>": group them by display
   std::vector<std::string> order;
   std::map<std::string, std::vector<int>> groups;
   for (std::size_t i = 0; i < channels.size(); ++i) {
-    const auto dot = channels[i].rfind('.');
-    const std::string display = dot == std::string::npos ? channels[i] : channels[i].substr(0, dot);
+    const std::string display = channelDisplay(channels[i]);
     if (!groups.count(display)) order.push_back(display);
     groups[display].push_back(static_cast<int>(i));
   }
   for (const auto& display : order) {
-    const DisplayInfo* info = nullptr;
-    for (const auto& d : displays) {
-      const bool tail =
-          d.path.size() > display.size() &&
-          d.path.compare(d.path.size() - display.size(), display.size(), display) == 0 &&
-          d.path[d.path.size() - display.size() - 1] == '.';
-      if (d.path == display || (info == nullptr && tail)) info = &d;
-    }
+    const DisplayInfo* info = findDisplay(displays, display);
     const bool xy = info != nullptr && info->kind == ElementKind::XYPlot;
     ui::PlotWidget* plot = addPlotTab(this, QString::fromStdString(display));
     named_.emplace_back(QString::fromStdString(display), plot);
@@ -129,18 +119,17 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
     }
     plot->setData(data);
   }
-  if (!outputs.empty()) {
-    ui::PlotWidget* plot = addPlotTab(this, "outputs");
-    named_.emplace_back("outputs", plot);
-    ui::PlotData data;
-    data.title = tr("Named outputs").toStdString();
-    data.xLabel = "time [s]";
-    for (std::size_t i = 0; i < outputs.size(); ++i) {
-      curves_.push_back({plot, static_cast<int>(i), -1, static_cast<int>(i), true});
-      data.series.push_back({outputs[i], {}, {}});
-    }
-    plot->setData(data);
+  // the variables checked in the browser, every named output at first
+  if (!variables_.empty()) {
+    chosenPlot_ = addPlotTab(this, "outputs");
+    named_.emplace_back("outputs", chosenPlot_);
+    for (std::size_t i = 0; i < variables_.size(); ++i)
+      if (variables_[i].fromOutputs) chosen_.push_back(static_cast<int>(i));
   }
+  std::vector<bool> checked(variables_.size(), false);
+  for (int v : chosen_) checked[v] = true;
+  browser_->setVariables(variables_, checked);
+  rebuildChosen();
   // pairs of named outputs, y over x, at equal scales
   std::string problem;
   const auto index = [&](const std::string& name) {
@@ -176,8 +165,49 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   return problem;
 }
 
+void PlotPanel::choose(int variable, bool shown) {
+  if (variable < 0 || variable >= static_cast<int>(variables_.size())) return;
+  const auto at = std::lower_bound(chosen_.begin(), chosen_.end(), variable);
+  const bool there = at != chosen_.end() && *at == variable;
+  if (shown == there) return;
+  if (shown)
+    chosen_.insert(at, variable);
+  else
+    chosen_.erase(at);
+  rebuildChosen();
+}
+
+void PlotPanel::rebuildChosen() {
+  if (chosenPlot_ == nullptr) return;
+  ui::PlotData data;
+  data.title = tr("Variables").toStdString();
+  data.xLabel = "time [s]";
+  for (int v : chosen_) {
+    const RunVariable& var = variables_[v];
+    ui::PlotSeries s;
+    s.name = var.name;
+    s.x = times_;
+    s.y = columns_[v];
+    s.x.resize(s.y.size());
+    s.unit = var.unit;
+    s.quantity = var.quantity;
+    s.colour = v;  // the same colour whenever it is shown
+    data.series.push_back(std::move(s));
+  }
+  chosenPlot_->setData(data);
+}
+
 void PlotPanel::addRows(const std::vector<dae::OutputRow>& rows) {
   for (const auto& row : rows) {
+    times_.push_back(row.time);
+    for (std::size_t v = 0; v < variables_.size(); ++v) {
+      const auto& values = variables_[v].fromOutputs ? row.outputs : row.channels;
+      const auto column = static_cast<std::size_t>(variables_[v].column);
+      columns_[v].push_back(column < values.size() ? values[column] : std::nan(""));
+    }
+    if (chosenPlot_ != nullptr)
+      for (std::size_t i = 0; i < chosen_.size(); ++i)
+        chosenPlot_->appendPoint(static_cast<int>(i), row.time, columns_[chosen_[i]].back());
     for (const auto& c : curves_) {
       const auto& values = c.fromOutputs ? row.outputs : row.channels;
       if (std::max(c.xChannel, c.yChannel) >= static_cast<int>(values.size())) continue;

@@ -1,12 +1,14 @@
 #pragma once
 
+#include <QPointer>
 #include <QTabWidget>
 #include <string>
 #include <vector>
 
-#include "bondsim/bondgraph/element_kind.h"
 #include "bondsim/dae/simulation.h"
+#include "display_info.h"
 #include "output_pairs.h"
+#include "run_variables.h"
 
 namespace bondsim::ui {
 class PlotWidget;
@@ -15,33 +17,28 @@ class PlotWidget;
 namespace bondsim::modeller {
 
 class ModelDocument;
-
-/// A display block of a model (x-t or x-y plot) with its hierarchical name and title.
-struct DisplayInfo {
-  std::string path;             ///< hierarchical name, e.g. "Osc.Plot"
-  bondgraph::ElementKind kind;  ///< XTPlot or XYPlot
-  std::string title;            ///< its title property ("" when none)
-};
-
-/// Every x-t and x-y display of the model, library components included.
-std::vector<DisplayInfo> collectDisplays(const ModelDocument& doc);
+class VariablesBrowser;
 
 /// The plots of a run: one tab per display (an x-t plot draws each input against time, an x-y
-/// plot its first input against its second, at equal scales), one for the named outputs over
-/// time, and, when asked, an "outputs x-y" tab with pairs of named outputs at equal scales (e.g.
-/// the path Yc over Xc with Yref over Xref). Each tab has zoom and PNG / CSV export buttons.
+/// plot its first input against its second, at equal scales), an "outputs" tab with the
+/// variables checked in the variables browser over time (every named output at first; one y
+/// axis per unit), and, when asked, an "outputs x-y" tab with pairs of named outputs at equal
+/// scales (e.g. the path Yc over Xc with Yref over Xref). Each tab has zoom and PNG, SVG, PDF
+/// and CSV export buttons. The model's own x-y display, when it has one, is the tab shown first.
 class PlotPanel : public QTabWidget {
   Q_OBJECT
 
  public:
   /// An empty panel.
   explicit PlotPanel(QWidget* parent = nullptr);
-  /// Makes the plots for a run's channels and outputs (and the pairs of outputs in `xy`).
-  /// Returns why a pair was left out ("" when none was): it names an unknown output.
+  ~PlotPanel() override;
+  /// Makes the plots for a run's channels and outputs (and the pairs of outputs in `xy`), and
+  /// fills the variables browser (outputs placed by `places`). Returns why a pair was left out
+  /// ("" when none was): it names an unknown output.
   std::string setUp(const std::vector<DisplayInfo>& displays,
                     const std::vector<std::string>& channels,
-                    const std::vector<std::string>& outputs,
-                    const std::vector<OutputPair>& xy = {});
+                    const std::vector<std::string>& outputs, const std::vector<OutputPair>& xy = {},
+                    const std::vector<OutputPlace>& places = {});
   /// Adds rows to the plots (call refresh() to draw them).
   void addRows(const std::vector<dae::OutputRow>& rows);
   /// Draws the points added since the last refresh.
@@ -50,8 +47,15 @@ class PlotPanel : public QTabWidget {
   ui::PlotWidget* plot(const QString& name) const;
   /// Every plot, in tab order.
   std::vector<ui::PlotWidget*> plots() const;
+  /// The variables browser (the window docks it; without a parent the panel deletes it).
+  VariablesBrowser* variablesBrowser() const;
+  /// The run's variables, in the browser's order.
+  const std::vector<RunVariable>& variables() const { return variables_; }
 
  private:
+  void choose(int variable, bool shown);
+  void rebuildChosen();
+
   struct Curve {
     ui::PlotWidget* plot;
     int series;
@@ -61,6 +65,12 @@ class PlotPanel : public QTabWidget {
   };
   std::vector<Curve> curves_;
   std::vector<std::pair<QString, ui::PlotWidget*>> named_;
+  QPointer<VariablesBrowser> browser_;
+  std::vector<RunVariable> variables_;
+  std::vector<double> times_;                 ///< every row's time, s
+  std::vector<std::vector<double>> columns_;  ///< every row's value of each variable
+  std::vector<int> chosen_;                   ///< the variables in the "outputs" plot, in order
+  ui::PlotWidget* chosenPlot_ = nullptr;      ///< the "outputs" plot
 };
 
 }  // namespace bondsim::modeller

@@ -82,11 +82,12 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
   plotsReady_ = false;
   plotProblem_.clear();
   const std::vector<DisplayInfo> displays = collectDisplays(doc);
+  const std::vector<OutputPlace> places = placeOutputs(doc);
   connect(
       worker_, &SimulationWorker::modelBuilt, this,
-      [this, displays, xy = choice.outputXY] {
+      [this, displays, places, xy = choice.outputXY] {
         const std::string problem =
-            plots_->setUp(displays, worker_->channelNames(), worker_->outputNames(), xy);
+            plots_->setUp(displays, worker_->channelNames(), worker_->outputNames(), xy, places);
         plotProblem_ = QString::fromStdString(problem);
         if (!problem.empty()) summary_->setText(tr("Running ... (%1)").arg(plotProblem_));
         plotsReady_ = true;

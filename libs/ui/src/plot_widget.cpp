@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QFile>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLineSeries>
 #include <QListWidget>
@@ -337,6 +338,19 @@ void PlotWidget::zoomBy(double factor) {
 void PlotWidget::resetZoom() {
   chart_->zoomReset();
   rescale();
+}
+
+void PlotWidget::exportPicture(const QString& file) {
+  const QString suffix = QFileInfo(file).suffix().toLower();
+  if (suffix == "png")
+    exportPng(file);
+  else if (suffix == "svg")
+    exportSvg(file);
+  else if (suffix == "pdf")
+    exportPdf(file);
+  else
+    throw std::runtime_error("'" + file.toStdString() +
+                             "': a plot is exported as .png, .svg or .pdf");
 }
 
 void PlotWidget::exportSvg(const QString& file) {

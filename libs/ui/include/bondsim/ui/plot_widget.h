@@ -53,6 +53,9 @@ class PlotWidget : public QWidget {
   void exportSvg(const QString& file);
   /// Writes the plot as drawn as a one-page PDF; throws std::runtime_error naming the file.
   void exportPdf(const QString& file);
+  /// Writes the plot as a PNG, SVG or PDF picture by the file's suffix; throws
+  /// std::runtime_error naming the file for any other suffix or when it cannot be written.
+  void exportPicture(const QString& file);
   /// Writes the curves as CSV ("x,<name>..." for curves sharing x, else x/y column pairs);
   /// throws std::runtime_error naming the file on failure.
   void exportCsv(const QString& file) const;
