@@ -16,7 +16,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionStyle InteractionWidgets
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts Svg Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts Svg PrintSupport Test)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)

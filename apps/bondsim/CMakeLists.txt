@@ -6,7 +6,9 @@ add_library(bondsim_modeller_app STATIC
   src/component_factory.cpp
   src/component_item.cpp
   src/connection_item.cpp
+  src/diagram_colours.cpp
   src/diagram_export.cpp
+  src/diagram_print.cpp
   src/diagram_scene.cpp
   src/diagram_view.cpp
   src/display_info.cpp
@@ -33,7 +35,7 @@ add_library(bondsim_modeller_app STATIC
   src/variables_browser.cpp
   src/viewer_messages.cpp)
 target_include_directories(bondsim_modeller_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets Qt6::Svg bondsim::bondgraph bondsim::diagram bondsim::dae
+target_link_libraries(bondsim_modeller_app PUBLIC Qt6::Widgets Qt6::Svg Qt6::PrintSupport bondsim::bondgraph bondsim::diagram bondsim::dae
   bondsim::expr bondsim::coupling bondsim::ui bondsim::files)
 target_compile_definitions(bondsim_modeller_app PUBLIC BONDSIM_VERSION="${PROJECT_VERSION}"
   BONDSIM_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/models/library" QT_NO_KEYWORDS)

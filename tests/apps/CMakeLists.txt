@@ -160,6 +160,12 @@ bondsim_add_qtest(bondsim_editor_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# the window's look: the canvas's share of a 1280x800 window, a dark palette
+bondsim_add_qtest(bondsim_look_test
+  SOURCES bondsim_look_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 # the variables browser: a run's variables by component, check boxes choosing the curves
 bondsim_add_qtest(bondsim_variables_test
   SOURCES bondsim_variables_test.cpp

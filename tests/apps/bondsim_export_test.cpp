@@ -1,15 +1,18 @@
-// File > Export Diagram (SVG, PDF, PNG) and the View menu's docks and Reset Layout
+// File > Export Diagram (SVG, PDF, PNG), File > Print (through QPrinter to a PDF file), and the
+// View menu's docks and Reset Layout
 #include <QAction>
 #include <QDockWidget>
 #include <QFile>
 #include <QImage>
 #include <QPainter>
+#include <QPrinter>
 #include <QStatusBar>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
 
+#include "diagram_print.h"
 #include "diagram_scene.h"
 #include "document_tab.h"
 #include "modeller_window.h"
@@ -129,6 +132,33 @@ class BondsimExportTest : public QObject {
     QVERIFY(plots->isVisible());
     QCOMPARE(window.dockWidgetArea(palette), Qt::LeftDockWidgetArea);
     QCOMPARE(window.dockWidgetArea(plots), Qt::RightDockWidgetArea);
+  }
+
+  // printing takes the path File > Print takes after its dialog: here into a PDF file
+  void printsTheDiagram() {
+    QTemporaryDir dir;
+    ModellerWindow window;
+    QVERIFY(window.openFile(kRobotino));
+    QVERIFY(window.action("print") != nullptr);
+    QCOMPARE(window.action("print")->shortcut(), QKeySequence(QKeySequence::Print));
+    QVERIFY(window.currentTab()->openPath({"Chassis"}));
+    DiagramScene& scene = *window.currentTab()->scene();
+    const double grid = scene.grid();
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setOutputFormat(QPrinter::PdfFormat);
+    const QString file = dir.filePath("chassis-print.pdf");
+    printer.setOutputFileName(file);
+    QCOMPARE(printDiagram(scene, printer), QString());
+    const QByteArray pdf = bytesOf(file);
+    QVERIFY(pdf.startsWith("%PDF-"));
+    QVERIFY2(pdf.size() > 2000, qPrintable(QString::number(pdf.size())));
+    QCOMPARE(scene.grid(), grid);  // the grid comes back after printing
+    // a printer that cannot write is named in the answer
+    QPrinter bad(QPrinter::HighResolution);
+    bad.setOutputFormat(QPrinter::PdfFormat);
+    bad.setOutputFileName(dir.filePath("missing/x.pdf"));
+    const QString problem = printDiagram(scene, bad);
+    QVERIFY2(problem.contains("missing/x.pdf"), qPrintable(problem));
   }
 };
 

@@ -147,6 +147,34 @@ class PlotWidgetTest : public QObject {
     QVERIFY(!plot.isSeriesVisible(23));
   }
 
+  // in a narrow dock the legend goes under the chart, its entries in rows, and still toggles
+  void aNarrowPlotPutsTheLegendBelow() {
+    PlotWidget plot;
+    PlotData data;
+    for (int i = 0; i < 6; ++i)
+      data.series.push_back({"curve" + std::to_string(i), {0, 1}, {0.0, 1.0 * i}});
+    plot.setData(data);
+    plot.resize(300, 400);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QTRY_VERIFY(plot.isLegendBelow());
+    QListWidget* legend = plot.legend();
+    QVERIFY(legend->geometry().top() >= plot.view()->geometry().bottom());
+    QVERIFY(legend->width() > 250);
+    QVERIFY2(plot.view()->width() > 250, qPrintable(QString::number(plot.view()->width())));
+    // two entries side by side: the entries flow in rows
+    QCOMPARE(legend->visualItemRect(legend->item(1)).top(),
+             legend->visualItemRect(legend->item(0)).top());
+    legend->scrollToItem(legend->item(4));
+    QTest::mouseClick(legend->viewport(), Qt::LeftButton, {},
+                      legend->visualItemRect(legend->item(4)).center());
+    QVERIFY(!plot.isSeriesVisible(4));
+    // wide again: beside the chart
+    plot.resize(700, 400);
+    QTRY_VERIFY(!plot.isLegendBelow());
+    QTRY_VERIFY(legend->geometry().left() >= plot.view()->geometry().right());
+  }
+
   // no two of the first 40 curves share colour and line style; the first 10 all differ
   void curvesLookDistinct() {
     std::set<std::pair<QRgb, int>> looks;

@@ -66,9 +66,10 @@ class VariablesBrowserTest : public QObject {
     // outputs under the components they measure, then the display's channels
     QTreeWidgetItem* x1 = browser->itemNamed("x1");
     QVERIFY(x1 != nullptr);
-    QCOMPARE(chain(x1), QStringList({"x1 (q)", "Spring", "A", "Osc"}));
+    QCOMPARE(chain(x1), QStringList({"x1", "Spring", "A", "Osc"}));
     QCOMPARE(x1->text(1), QString("(displacement)"));
-    QCOMPARE(chain(browser->itemNamed("v2")), QStringList({"v2 (f)", "Mass", "B", "Osc"}));
+    QCOMPARE(x1->toolTip(0), QString("named output x1 = Osc.A.Spring.q"));
+    QCOMPARE(chain(browser->itemNamed("v2")), QStringList({"v2", "Mass", "B", "Osc"}));
     QCOMPARE(browser->itemNamed("v2")->text(1), QString("(flow)"));
     QTreeWidgetItem* channel = browser->itemNamed("Plot.v1");
     QVERIFY(channel != nullptr);
@@ -138,7 +139,9 @@ class VariablesBrowserTest : public QObject {
     QCOMPARE(places[2].quantity, std::string("flow"));
     const auto vars = runVariables({}, places, {"XY.x"}, {"len", "twice", "i"});
     QCOMPARE(vars.size(), std::size_t(4));
-    QCOMPARE(vars[0].leaf, std::string("len (L)"));
+    QCOMPARE(vars[0].leaf, std::string("len"));
+    QCOMPARE(vars[0].measures, std::string("L"));
+    QCOMPARE(vars[2].measures, std::string("R.f"));
     QCOMPARE(vars[3].component, std::vector<std::string>{"XY"});
     QCOMPARE(vars[3].leaf, std::string("x"));
     QVERIFY(!vars[3].fromOutputs);

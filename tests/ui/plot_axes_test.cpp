@@ -33,9 +33,9 @@ TEST(PlotAxes, WithoutUnitsTheQuantityGroups) {
   plot.series[3].quantity = "effort";
   const AxisGroups g = groupByUnit(plot);
   EXPECT_EQ(g.axisOf, (std::vector<int>{0, 1, 0, 2}));
-  EXPECT_EQ(axisTitle(plot, g, 0), "omega1, omega2 (flow, unit unknown)");
+  EXPECT_EQ(axisTitle(plot, g, 0), "omega1, omega2 (flow)");
   EXPECT_EQ(axisTitle(plot, g, 1), "Xc (unit unknown)");
-  EXPECT_EQ(axisTitle(plot, g, 2), "F (effort, unit unknown)");
+  EXPECT_EQ(axisTitle(plot, g, 2), "F (effort)");
   // a known unit wins over the quantity
   plot.series[2].unit = "rad/s";
   EXPECT_EQ(groupByUnit(plot).axisOf, (std::vector<int>{0, 1, 2, 3}));
@@ -56,7 +56,7 @@ TEST(PlotAxes, OneAxisOfUnknownUnitKeepsTheLabel) {
 TEST(PlotAxes, LongGroupsAreCutAndPathsKeepOneAxis) {
   PlotData plot;
   for (const char* n : {"a", "b", "c", "d"}) plot.series.push_back(curve(n, "N"));
-  EXPECT_EQ(axisTitle(plot, groupByUnit(plot), 0), "a, b, c, ... [N]");
+  EXPECT_EQ(axisTitle(plot, groupByUnit(plot), 0), "a, b, ... [N]");
   plot.equalAspect = true;
   plot.series.push_back(curve("e", "m"));
   const AxisGroups g = groupByUnit(plot);

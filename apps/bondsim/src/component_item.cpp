@@ -5,6 +5,8 @@
 #include <QStyleOptionGraphicsItem>
 #include <cmath>
 
+#include "diagram_colours.h"
+
 namespace bondsim::modeller {
 
 using bondgraph::ElementKind;
@@ -152,7 +154,8 @@ void ComponentItem::highlightPort(const std::string& port) {
 
 void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   const bool selected = isSelected();
-  const QColor ink = selected ? QColor(20, 90, 200) : QColor(30, 30, 30);
+  const DiagramColours colours = diagramColours(*this);
+  const QColor ink = selected ? colours.selected : colours.ink;
   painter->setPen(QPen(ink, selected ? 2.0 : 1.3));
   painter->setRenderHint(QPainter::Antialiasing);
   const double w = size_.width, h = size_.height;
@@ -163,8 +166,7 @@ void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
   const bool boxed = copy_.kind == ElementKind::Word || bondgraph::isSignalBlock(copy_.kind);
   QFont font = painter->font();
   if (boxed) {
-    painter->setBrush(copy_.kind == ElementKind::Word ? QColor(255, 250, 232)
-                                                      : QColor(238, 246, 255));
+    painter->setBrush(copy_.kind == ElementKind::Word ? colours.wordFill : colours.blockFill);
     painter->drawPolygon(body);
     painter->setBrush(Qt::NoBrush);
   } else if (selected) {
@@ -181,7 +183,7 @@ void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
     const PortAnchor a = portAnchor(copy_, p, size_);
     const QPointF at = toQt(a.position), out = toQt(a.outward);
     const bool hot = p.spec.name == highlighted_;
-    painter->setPen(QPen(hot ? QColor(220, 30, 30) : QColor(90, 90, 90), hot ? 2.5 : 1.2));
+    painter->setPen(QPen(hot ? colours.hot : colours.portInk, hot ? 2.5 : 1.2));
     const QPointF stub = at + out * 10;
     painter->drawLine(at, stub);
     const bool power = p.spec.kind == PortKind::Power;
@@ -196,7 +198,7 @@ void ComponentItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
   for (const auto& l : labels_) {
     if (!l.port.empty() && !diagram::hasPortLabels(copy_) && l.port != highlighted_) continue;
     const bool hot = !l.port.empty() && l.port == highlighted_;
-    painter->setPen(hot ? QColor(220, 30, 30) : ink);
+    painter->setPen(hot ? colours.hot : ink);
     painter->setFont(labelFont(l.points));
     painter->drawText(l.box, Qt::AlignCenter, l.text);
   }

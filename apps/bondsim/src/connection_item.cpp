@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "component_item.h"
+#include "diagram_colours.h"
 
 namespace bondsim::modeller {
 
@@ -34,16 +35,15 @@ QPainterPath ConnectionItem::shape() const {
 void ConnectionItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   if (points_.size() < 2) return;
   painter->setRenderHint(QPainter::Antialiasing);
-  const QColor ink = isSelected()  ? QColor(20, 90, 200)
-                     : ref_.signal ? QColor(20, 120, 40)
-                                   : Qt::black;
+  const DiagramColours colours = diagramColours(*this);
+  const QColor ink = isSelected() ? colours.selected : ref_.signal ? colours.signal : colours.ink;
   painter->setPen(QPen(ink, isSelected() ? 2.0 : 1.4, ref_.signal ? Qt::DashLine : Qt::SolidLine));
   for (std::size_t i = 1; i < points_.size(); ++i) painter->drawLine(points_[i - 1], points_[i]);
   painter->setPen(QPen(ink, 1.6));
   const QPointF end = points_.back(), before = points_[points_.size() - 2];
   drawArrowHead(painter, end, end - before, !ref_.signal, 12);
   if (isSelected()) {
-    painter->setBrush(Qt::white);
+    painter->setBrush(colours.background);
     for (std::size_t i = 1; i + 1 < points_.size(); ++i)
       painter->drawRect(QRectF(points_[i] - QPointF(4, 4), QSizeF(8, 8)));
   }

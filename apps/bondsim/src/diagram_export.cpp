@@ -5,9 +5,11 @@
 #include <QGraphicsItem>
 #include <QImage>
 #include <QPainter>
+#include <QPalette>
 #include <QPdfWriter>
 #include <QSvgGenerator>
 #include <exception>
+#include <optional>
 
 #include "bondsim/files/atomic_file.h"
 #include "diagram_scene.h"
@@ -27,6 +29,17 @@ void render(QGraphicsScene& scene, QPaintDevice& device, const QRectF& source,
 
 }  // namespace
 
+CleanDiagram::CleanDiagram(DiagramScene& scene)
+    : scene_(scene), grid_(scene.grid()), selected_(scene.selectedItems()) {
+  scene.clearSelection();
+  scene.setGrid(0);
+}
+
+CleanDiagram::~CleanDiagram() {
+  scene_.setGrid(grid_);
+  for (QGraphicsItem* item : selected_) item->setSelected(true);
+}
+
 QString exportDiagram(DiagramScene& scene, const QString& file) {
   const QString suffix = QFileInfo(file).suffix().toLower();
   if (suffix != "svg" && suffix != "pdf" && suffix != "png")
@@ -34,15 +47,11 @@ QString exportDiagram(DiagramScene& scene, const QString& file) {
   const QRectF source = scene.itemsBoundingRect().adjusted(-kExportMargin, -kExportMargin,
                                                            kExportMargin, kExportMargin);
   if (source.isEmpty()) return QString("%1: the diagram is empty").arg(file);
-  // a clean picture: no grid dots, nothing selected
-  const double grid = scene.grid();
-  const auto selected = scene.selectedItems();
-  scene.clearSelection();
-  scene.setGrid(0);
   QByteArray bytes;
   QBuffer buffer(&bytes);
   buffer.open(QIODevice::WriteOnly);
   QString problem;
+  std::optional<CleanDiagram> clean(scene);
   if (suffix == "svg") {
     QSvgGenerator svg;
     svg.setOutputDevice(&buffer);
@@ -60,12 +69,11 @@ QString exportDiagram(DiagramScene& scene, const QString& file) {
     render(scene, pdf, source, QRectF(QPointF(0, 0), source.size()));
   } else {
     QImage image((source.size() * 2).toSize(), QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
+    image.fill(scene.palette().color(QPalette::Base));
     render(scene, image, source, QRectF(QPointF(0, 0), source.size() * 2));
     if (!image.save(&buffer, "PNG")) problem = QString("%1: could not encode the PNG").arg(file);
   }
-  scene.setGrid(grid);
-  for (QGraphicsItem* item : selected) item->setSelected(true);
+  clean.reset();
   if (!problem.isEmpty()) return problem;
   if (bytes.isEmpty()) return QString("%1: nothing was drawn").arg(file);
   try {

@@ -10,6 +10,7 @@
 
 #include "component_item.h"
 #include "connection_item.h"
+#include "diagram_colours.h"
 #include "diagram_geometry.h"
 #include "document_port_item.h"
 #include "model_document.h"
@@ -73,12 +74,13 @@ void DiagramScene::rebuild() {
     // the document's boundary, with its ports on it
     for (const auto& p : d->ports) frame |= QRectF(p.position.x - 1, p.position.y - 1, 2, 2);
     if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
-    auto* boundary = addRect(frame, QPen(QColor(80, 80, 80), 2));
+    auto* boundary = addRect(frame, QPen(diagramColours(palette()).boundary, 2));
     boundary->setZValue(-1);
     auto* title = addSimpleText(QString::fromStdString(path_.back()));
     QFont f = title->font();
     f.setBold(true);
     title->setFont(f);
+    title->setBrush(diagramColours(palette()).ink);
     title->setPos(frame.left() + 6, frame.top() - 22);
     for (const auto& p : d->ports) addItem(new DocumentPortItem(p, boundarySide(frame, p)));
   }
@@ -171,7 +173,7 @@ void DiagramScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
     if (auto end = endPointAt(event->scenePos())) {
       dragFrom_ = end;
       rubberLine_ = addLine(QLineF(event->scenePos(), event->scenePos()),
-                            QPen(QColor(20, 90, 200), 1.5, Qt::DotLine));
+                            QPen(diagramColours(palette()).selected, 1.5, Qt::DotLine));
       event->accept();
       return;
     }
@@ -225,10 +227,17 @@ void DiagramScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
   QGraphicsScene::mouseDoubleClickEvent(event);
 }
 
+bool DiagramScene::event(QEvent* event) {
+  const bool done = QGraphicsScene::event(event);
+  if (event->type() == QEvent::PaletteChange) rebuild();
+  return done;
+}
+
 void DiagramScene::drawBackground(QPainter* painter, const QRectF& rect) {
-  painter->fillRect(rect, Qt::white);
+  const DiagramColours colours = diagramColours(palette());
+  painter->fillRect(rect, colours.background);
   if (grid_ <= 0) return;
-  painter->setPen(QPen(QColor(225, 225, 225), 0));
+  painter->setPen(QPen(colours.grid, 0));
   const double g = grid_ * 2;
   for (double x = std::floor(rect.left() / g) * g; x < rect.right(); x += g)
     for (double y = std::floor(rect.top() / g) * g; y < rect.bottom(); y += g)

@@ -66,6 +66,8 @@ class DiagramScene : public QGraphicsScene {
   void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) override;
   /// The grid.
   void drawBackground(QPainter* painter, const QRectF& rect) override;
+  /// A new palette redraws the diagram in its colours (diagramColours).
+  bool event(QEvent* event) override;
 
  private:
   void scheduleRebuild();

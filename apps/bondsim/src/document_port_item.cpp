@@ -4,6 +4,7 @@
 #include <QPainter>
 
 #include "component_item.h"
+#include "diagram_colours.h"
 
 namespace bondsim::modeller {
 
@@ -40,8 +41,9 @@ void DocumentPortItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*,
   painter->setRenderHint(QPainter::Antialiasing);
   const bondgraph::Point o = outward_;
   const bool vertical = o.x != 0;
-  painter->setPen(QPen(isSelected() ? QColor(20, 90, 200) : QColor(60, 60, 60), 1.3));
-  painter->setBrush(QColor(230, 230, 230));
+  const DiagramColours colours = diagramColours(*this);
+  painter->setPen(QPen(isSelected() ? colours.selected : colours.ink, 1.3));
+  painter->setBrush(colours.portFill);
   painter->drawRect(vertical ? QRectF(-4, -12, 8, 24) : QRectF(-12, -4, 24, 8));
   painter->setBrush(Qt::NoBrush);
   const QPointF in(-o.x, -o.y);

@@ -24,6 +24,7 @@
 #include "component_item.h"
 #include "diagram_export.h"
 #include "diagram_geometry.h"
+#include "diagram_print.h"
 #include "diagram_scene.h"
 #include "diagram_view.h"
 #include "document_tab.h"
@@ -124,6 +125,11 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
                   tr("SVG pictures (*.svg);;PDF documents (*.pdf);;PNG images (*.png)"));
               if (!f.isEmpty()) exportDiagram(f);
             });
+  addAction(file, "print", tr("&Print..."), QKeySequence::Print, [this] {
+    if (DocumentTab* t = currentTab())
+      if (const QString problem = printDiagramWithDialog(*t->scene(), this); !problem.isEmpty())
+        statusBar()->showMessage(problem);
+  });
   file->addSeparator();
   quit_ = addAction(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -260,6 +266,9 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     bar->addAction(action(n));
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
+  // the docks give way to the canvas: narrow side columns, a short bottom row
+  resizeDocks({docks[0], docks[3]}, {170, 300}, Qt::Horizontal);
+  resizeDocks({docks[1]}, {130}, Qt::Vertical);
   initialLayout_ = saveState();
 }
 

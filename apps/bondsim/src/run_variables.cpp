@@ -93,8 +93,10 @@ std::vector<RunVariable> runVariables(const std::vector<DisplayInfo>& displays,
       v.component = place->component;
       v.unit = place->unit;
       v.quantity = place->quantity;
-      if (!place->variable.empty() && place->variable != v.name)
-        v.leaf += " (" + place->variable + ")";
+      if (!place->variable.empty()) {
+        v.measures = pathText(place->component);
+        v.measures += (v.measures.empty() ? "" : ".") + place->variable;
+      }
     }
     out.push_back(std::move(v));
   }

@@ -28,7 +28,8 @@ std::vector<OutputPlace> placeOutputs(const ModelDocument& doc);
 struct RunVariable {
   std::string name;                    ///< output or channel name, e.g. "omega1", "Path.x"
   std::vector<std::string> component;  ///< component path, e.g. {"Wheel1"}; {} = top level
-  std::string leaf;                    ///< the tree's text, e.g. "omega1 (Axle.f)" or "x"
+  std::string leaf;                    ///< the tree's text, e.g. "omega1", or "x" of "Path.x"
+  std::string measures;                ///< what an output measures, e.g. "Wheel1.Axle.f", or ""
   std::string unit;                    ///< "" when not known
   std::string quantity;                ///< "" when not known
   bool fromOutputs = true;             ///< a named output (else a channel)

@@ -16,9 +16,13 @@ VariablesBrowser::VariablesBrowser(QWidget* parent) : QTreeWidget(parent) {
   setObjectName("variables");
   setColumnCount(2);
   setHeaderLabels({tr("Variable"), tr("Unit")});
+  // the names take the room; the unit column keeps a narrow width the user can drag
   header()->setSectionResizeMode(0, QHeaderView::Stretch);
-  header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  header()->setSectionResizeMode(1, QHeaderView::Interactive);
   header()->setStretchLastSection(false);
+  header()->resizeSection(1, 56);
+  setIndentation(12);
+  setTextElideMode(Qt::ElideMiddle);
   setUniformRowHeights(true);
   setToolTip(tr("Check a variable to plot it (the \"outputs\" plot)"));
   connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
@@ -51,13 +55,18 @@ void VariablesBrowser::setVariables(const std::vector<RunVariable>& variables,
                                                 : v.quantity.empty() ? std::string()
                                                                      : "(" + v.quantity + ")");
     auto* item = new QTreeWidgetItem(node(v.component), {QString::fromStdString(v.leaf), unit});
+    item->setToolTip(1, unit.isEmpty() ? tr("unit not known") : unit);
     item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
     item->setCheckState(0, i < checked.size() && checked[i] ? Qt::Checked : Qt::Unchecked);
     item->setData(0, kIndexRole, static_cast<int>(i));
     item->setData(0, Qt::UserRole, QString::fromStdString(v.name));
-    item->setToolTip(0, v.fromOutputs
-                            ? tr("named output %1").arg(QString::fromStdString(v.name))
-                            : tr("display channel %1").arg(QString::fromStdString(v.name)));
+    const QString name = QString::fromStdString(v.name);
+    if (!v.fromOutputs)
+      item->setToolTip(0, tr("display channel %1").arg(name));
+    else if (v.measures.empty())
+      item->setToolTip(0, tr("named output %1").arg(name));
+    else
+      item->setToolTip(0, tr("named output %1 = %2").arg(name, QString::fromStdString(v.measures)));
     items_.push_back(item);
   }
   expandAll();

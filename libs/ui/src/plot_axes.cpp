@@ -28,19 +28,19 @@ std::string axisTitle(const PlotData& plot, const AxisGroups& groups, int axis) 
   const std::string& unit = groups.units[axis];
   const std::string& quantity = groups.quantities[axis];
   if (groups.units.size() == 1 && unit.empty() && quantity.empty()) return plot.yLabel;
-  // name up to three curves, then an ellipsis
+  // name up to two curves, then an ellipsis
   std::string names;
   int named = 0;
   for (std::size_t i = 0; i < plot.series.size() && i < groups.axisOf.size(); ++i) {
     if (groups.axisOf[i] != axis) continue;
-    if (named == 3) {
+    if (named == 2) {
       names += ", ...";
       break;
     }
     names += (named++ > 0 ? ", " : "") + plot.series[i].name;
   }
   if (!unit.empty()) return names + " [" + unit + "]";
-  return names + (quantity.empty() ? " (unit unknown)" : " (" + quantity + ", unit unknown)");
+  return names + (quantity.empty() ? " (unit unknown)" : " (" + quantity + ")");
 }
 
 }  // namespace bondsim::ui

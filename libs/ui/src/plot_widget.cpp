@@ -1,14 +1,15 @@
 #include "bondsim/ui/plot_widget.h"
 
+#include <QBoxLayout>
 #include <QChart>
 #include <QChartView>
 #include <QFile>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QPainter>
 #include <QPixmap>
+#include <QResizeEvent>
 #include <QSaveFile>
 #include <QValueAxis>
 #include <algorithm>
@@ -79,7 +80,7 @@ PlotWidget::PlotWidget(QWidget* parent)
     }
     return readoutText(data_, shown, x);
   });
-  auto* layout = new QHBoxLayout(this);
+  auto* layout = new QBoxLayout(QBoxLayout::LeftToRight, this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addWidget(view_, 1);
@@ -95,6 +96,38 @@ PlotWidget::PlotWidget(QWidget* parent)
   });
   rebuildSeries();
   applyPalette();
+}
+
+void PlotWidget::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  placeLegend();
+}
+
+void PlotWidget::placeLegend() {
+  // beside the chart when there is room, else under it with the entries flowing in rows
+  auto* box = static_cast<QBoxLayout*>(layout());
+  const bool below = width() < kNarrowWidth;
+  if (below != legendBelow_ || legend_->maximumWidth() == QWIDGETSIZE_MAX) {
+    legendBelow_ = below;
+    box->setDirection(below ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
+    legend_->setFlow(below ? QListView::LeftToRight : QListView::TopToBottom);
+    legend_->setWrapping(below);
+    legend_->setResizeMode(below ? QListView::Adjust : QListView::Fixed);
+  }
+  if (below) {
+    legend_->setMinimumWidth(0);
+    legend_->setMaximumWidth(QWIDGETSIZE_MAX);
+    const int row = legend_->fontMetrics().height() + 6;
+    legend_->setFixedHeight(std::min(3, std::max(1, legend_->count())) * row + 6);
+  } else {
+    legend_->setMinimumHeight(0);
+    legend_->setMaximumHeight(QWIDGETSIZE_MAX);
+    legend_->setFixedWidth(legendWidth_);
+  }
+}
+
+bool PlotWidget::isLegendBelow() const {
+  return legendBelow_;
 }
 
 void PlotWidget::changeEvent(QEvent* event) {
@@ -183,8 +216,14 @@ void PlotWidget::rebuildSeries() {
     connect(axis, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
     yAxes_.push_back(axis);
   }
-  for (std::size_t a = 0; a < yAxes_.size(); ++a)
+  // several axes side by side: smaller titles, so that their tick labels keep their room
+  QFont titleFont = font();
+  titleFont.setBold(true);
+  if (yAxes_.size() > 1) titleFont.setPointSizeF(titleFont.pointSizeF() * 0.85);
+  for (std::size_t a = 0; a < yAxes_.size(); ++a) {
     yAxes_[a]->setTitleText(QString::fromStdString(axisTitle(data_, groups, static_cast<int>(a))));
+    yAxes_[a]->setTitleFont(titleFont);
+  }
   legend_->clear();
   int widest = 0;
   for (std::size_t i = 0; i < data_.series.size(); ++i) {
@@ -201,7 +240,8 @@ void PlotWidget::rebuildSeries() {
     styleEntry(static_cast<int>(series_.size()) - 1);
     widest = std::max(widest, legend_->fontMetrics().horizontalAdvance(legend_->item(i)->text()));
   }
-  legend_->setFixedWidth(std::min(widest + 60, 220));
+  legendWidth_ = std::min(widest + 60, 220);
+  placeLegend();
   legend_->setVisible(!series_.empty());
   if (hover_ != nullptr) applyPalette();
   refresh();

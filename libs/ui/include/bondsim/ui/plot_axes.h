@@ -21,7 +21,7 @@ struct AxisGroups {
 AxisGroups groupByUnit(const PlotData& plot);
 
 /// The title of y axis `axis`: the plot's yLabel when there is one axis of unknown unit; else
-/// the first names of its curves and "[unit]" (or "(flow, unit unknown)", "(unit unknown)").
+/// the first two names of its curves and "[unit]" (or "(flow)", "(unit unknown)").
 std::string axisTitle(const PlotData& plot, const AxisGroups& groups, int axis);
 
 }  // namespace bondsim::ui

@@ -9,6 +9,7 @@
 
 class QChart;
 class QEvent;
+class QResizeEvent;
 class QChartView;
 class QLineSeries;
 class QListWidget;
@@ -31,6 +32,8 @@ class PlotWidget : public QWidget {
   Q_OBJECT
 
  public:
+  /// Below this width (px) the legend goes under the chart, its entries in rows.
+  static constexpr int kNarrowWidth = 400;
   /// An empty plot.
   explicit PlotWidget(QWidget* parent = nullptr);
   /// Replaces everything by `plot` (title, labels, curves) and rescales.
@@ -82,14 +85,18 @@ class PlotWidget : public QWidget {
   QString hoverText() const;
   /// Whether the crosshair is shown.
   bool isCrosshairShown() const;
+  /// Whether the legend is under the chart (a narrow widget) rather than beside it.
+  bool isLegendBelow() const;
   /// The chart view (its viewport takes the mouse).
   QChartView* view() const { return view_; }
 
  protected:
   void changeEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void applyPalette();
+  void placeLegend();
   void rebuildSeries();
   void rescale();
   void updateTicks();
@@ -105,8 +112,11 @@ class PlotWidget : public QWidget {
   std::vector<QLineSeries*> series_;
   QListWidget* legend_;
   PlotHover* hover_;
-  QRectF lastArea_;         ///< plot area of the last equal-aspect rescale, px
-  bool rescaling_ = false;  ///< guards against re-entry from plotAreaChanged
+  QRectF lastArea_;  ///< plot area of the last equal-aspect rescale, px
+  bool rescaling_ = false;
+  int legendWidth_ = 0;  ///< the legend's width beside the chart, px
+  bool legendBelow_ =
+      false;  ///< the legend is under the chart  ///< guards against re-entry from plotAreaChanged
 };
 
 }  // namespace bondsim::ui
