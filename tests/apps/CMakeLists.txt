@@ -160,6 +160,22 @@ bondsim_add_qtest(bondsim_editor_test
   LIBS bondsim_modeller_app
   LABELS e2e)
 
+# scripts/modeller-images.sh takes every picture of docs/modeller.md from the apps
+bondsim_add_qtest(modeller_images_test
+  SOURCES modeller_images_test.cpp tutorial_images.cpp
+  LIBS Qt6::Gui
+  LABELS e2e)
+add_dependencies(modeller_images_test bondsim bondsim3d)
+# `cmake --build build/ci --target modeller-images` rewrites docs/images/modeller_*.png
+add_custom_target(modeller-images
+  COMMAND ${PROJECT_SOURCE_DIR}/cmake/run-with-display.sh
+          ${PROJECT_SOURCE_DIR}/scripts/modeller-images.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/docs/images
+  DEPENDS bondsim bondsim3d
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Taking the screenshots of docs/modeller.md into docs/images"
+  USES_TERMINAL)
+
 # the window's look: the canvas's share of a 1280x800 window, a dark palette
 bondsim_add_qtest(bondsim_look_test
   SOURCES bondsim_look_test.cpp

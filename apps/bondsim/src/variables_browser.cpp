@@ -16,13 +16,11 @@ VariablesBrowser::VariablesBrowser(QWidget* parent) : QTreeWidget(parent) {
   setObjectName("variables");
   setColumnCount(2);
   setHeaderLabels({tr("Variable"), tr("Unit")});
-  // the names take the room; the unit column keeps a narrow width the user can drag
-  header()->setSectionResizeMode(0, QHeaderView::Stretch);
-  header()->setSectionResizeMode(1, QHeaderView::Interactive);
-  header()->setStretchLastSection(false);
-  header()->resizeSection(1, 56);
+  // the names in full (a narrow dock scrolls sideways), the units in the room left
+  header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  header()->setSectionResizeMode(1, QHeaderView::Stretch);
+  header()->setMinimumSectionSize(40);
   setIndentation(12);
-  setTextElideMode(Qt::ElideMiddle);
   setUniformRowHeights(true);
   setToolTip(tr("Check a variable to plot it (the \"outputs\" plot)"));
   connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
