@@ -10,6 +10,6 @@ bondsim_add_gtest(ui_plot_image_test
 
 # the plots' pieces without a window: one y axis per unit, the hover read-out
 bondsim_add_gtest(ui_plot_axes_test
-  SOURCES plot_axes_test.cpp plot_readout_test.cpp
+  SOURCES plot_axes_test.cpp plot_ranges_test.cpp plot_readout_test.cpp
   LIBS bondsim::ui
   LABELS unit)

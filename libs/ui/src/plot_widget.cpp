@@ -18,6 +18,7 @@
 
 #include "bondsim/ui/plot_axes.h"
 #include "bondsim/ui/plot_csv.h"
+#include "bondsim/ui/plot_ranges.h"
 #include "bondsim/ui/plot_readout.h"
 #include "bondsim/ui/plot_style.h"
 #include "bondsim/ui/widget_export.h"
@@ -317,56 +318,16 @@ void PlotWidget::updateTicks() {
 }
 
 void PlotWidget::rescale() {
-  // x over every shown curve, y over the shown curves of each axis
-  const std::size_t axes = yAxes_.size();
-  double x0 = INFINITY, x1 = -INFINITY;
-  std::vector<double> lo(axes, INFINITY), hi(axes, -INFINITY);
-  for (std::size_t i = 0; i < data_.series.size() && i < series_.size(); ++i) {
-    if (!series_[i]->isVisible()) continue;
-    const PlotSeries& s = data_.series[i];
-    double& y0 = lo[axisOf_[i]];
-    double& y1 = hi[axisOf_[i]];
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
-      x0 = std::min(x0, s.x[k]);
-      x1 = std::max(x1, s.x[k]);
-      y0 = std::min(y0, s.y[k]);
-      y1 = std::max(y1, s.y[k]);
-    }
-  }
-  if (!(x0 <= x1)) x0 = 0, x1 = 1;
-  if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
-  for (std::size_t a = 0; a < axes; ++a) {
-    if (!(lo[a] <= hi[a])) lo[a] = 0, hi[a] = 1;
-    if (hi[a] - lo[a] < 1e-12) lo[a] -= 0.5, hi[a] += 0.5;
-  }
-  if (data_.equalAspect) {
-    // the same units per pixel on both axes, centred on the data, with 4 % room around it
-    double& y0 = lo.front();
-    double& y1 = hi.front();
-    const double mx = 0.04 * (x1 - x0), my = 0.04 * (y1 - y0);
-    x0 -= mx, x1 += mx, y0 -= my, y1 += my;
-    const QRectF area = chart_->plotArea();
-    lastArea_ = area;
-    const double w = std::max(area.width(), 1.0), h = std::max(area.height(), 1.0);
-    const double scale = std::max((x1 - x0) / w, (y1 - y0) / h);
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    x0 = cx - 0.5 * scale * w, x1 = cx + 0.5 * scale * w;
-    y0 = cy - 0.5 * scale * h, y1 = cy + 0.5 * scale * h;
-  } else {
-    // a little room above and below, out to whole ticks
-    for (std::size_t a = 0; a < axes; ++a) {
-      const double my = 0.05 * (hi[a] - lo[a]);
-      lo[a] -= my, hi[a] += my;
-      const double step = niceStep(lo[a], hi[a], 6);
-      if (step > 0)
-        lo[a] = std::floor(lo[a] / step + 1e-9) * step,
-        hi[a] = std::ceil(hi[a] / step - 1e-9) * step;
-    }
-  }
+  std::vector<bool> shown;
+  for (QLineSeries* line : series_) shown.push_back(line->isVisible());
+  const QRectF area = chart_->plotArea();
+  if (data_.equalAspect) lastArea_ = area;
+  const PlotRanges ranges =
+      plotRanges(data_, shown, axisOf_, yAxes_.size(), area.width(), area.height());
   rescaling_ = true;
-  xAxis_->setRange(x0, x1);
-  for (std::size_t a = 0; a < axes; ++a) yAxes_[a]->setRange(lo[a], hi[a]);
+  xAxis_->setRange(ranges.x.first, ranges.x.second);
+  for (std::size_t a = 0; a < yAxes_.size() && a < ranges.y.size(); ++a)
+    yAxes_[a]->setRange(ranges.y[a].first, ranges.y[a].second);
   rescaling_ = false;
   updateTicks();
 }
