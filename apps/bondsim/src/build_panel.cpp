@@ -2,6 +2,7 @@
 
 #include <QThread>
 
+#include "diagram_colours.h"
 #include "edit_command.h"
 
 namespace bondsim::modeller {
@@ -47,7 +48,7 @@ bool BuildPanel::start(const bondgraph::Model& model, QObject* source) {
     } else {
       for (const auto& e : result_.errors) {
         auto* item = new QListWidgetItem(QString::fromStdString(e.text));
-        item->setForeground(QColor(170, 0, 0));
+        item->setForeground(diagramColours(palette()).hot);  // a red that reads on the palette
         item->setToolTip(tr("Click to show the component"));
         addItem(item);
       }
