@@ -109,6 +109,15 @@ class VariablesBrowserTest : public QObject {
     auto* line = static_cast<QLineSeries*>(plot->chart()->series().at(2));
     QCOMPARE(line->pen().color(), bondsim::ui::seriesColour(v1));
     QCOMPARE(plot->data().series[2].x.size(), rows);
+    // a second run of the model keeps the choice
+    browser->setChecked(v1, false);
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 120000);
+    plot = window.plotPanel()->plot("outputs");
+    QCOMPARE(seriesNames(plot), QStringList({"x1", "x2", "v2", "Plot.v1"}));
+    QCOMPARE(browser->itemNamed("v1")->checkState(0), Qt::Unchecked);
+    QCOMPARE(browser->itemNamed("Plot.v1")->checkState(0), Qt::Checked);
+    QVERIFY(plot->data().series[3].x.size() > 10);
     // unchecking everything leaves an empty plot, not a broken one
     for (std::size_t i = 0; i < window.plotPanel()->variables().size(); ++i)
       browser->setChecked(static_cast<int>(i), false);

@@ -82,6 +82,10 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   curves_.clear();
   named_.clear();
   chosenPlot_ = nullptr;
+  // the last run's variables and its checked ones: a run of the same model keeps the choice
+  std::vector<std::string> before, beforeAll;
+  for (int v : chosen_) before.push_back(variables_[v].name);
+  for (const auto& v : variables_) beforeAll.push_back(v.name);
   variables_ = runVariables(displays, places, channels, outputs);
   times_.clear();
   columns_.assign(variables_.size(), {});
@@ -123,8 +127,13 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   if (!variables_.empty()) {
     chosenPlot_ = addPlotTab(this, "outputs");
     named_.emplace_back("outputs", chosenPlot_);
-    for (std::size_t i = 0; i < variables_.size(); ++i)
-      if (variables_[i].fromOutputs) chosen_.push_back(static_cast<int>(i));
+    bool again = false;  // the same variables as the last run: keep its choice
+    for (const auto& v : variables_)
+      again = again || std::find(beforeAll.begin(), beforeAll.end(), v.name) != beforeAll.end();
+    for (std::size_t i = 0; i < variables_.size(); ++i) {
+      const bool was = std::find(before.begin(), before.end(), variables_[i].name) != before.end();
+      if (again ? was : variables_[i].fromOutputs) chosen_.push_back(static_cast<int>(i));
+    }
   }
   std::vector<bool> checked(variables_.size(), false);
   for (int v : chosen_) checked[v] = true;
