@@ -9,6 +9,7 @@ bondsim_add_library(ui
     src/plot_axes.cpp
     src/plot_csv.cpp
     src/plot_hover.cpp
+    src/plot_legend.cpp
     src/plot_ranges.cpp
     src/plot_readout.cpp
     src/plot_widget.cpp

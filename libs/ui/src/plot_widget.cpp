@@ -23,6 +23,7 @@
 #include "bondsim/ui/plot_style.h"
 #include "bondsim/ui/widget_export.h"
 #include "plot_hover.h"
+#include "plot_legend.h"
 
 namespace bondsim::ui {
 
@@ -42,7 +43,7 @@ PlotWidget::PlotWidget(QWidget* parent)
       chart_(new QChart),
       view_(new QChartView(chart_)),
       xAxis_(new QValueAxis),
-      legend_(new QListWidget),
+      legend_(new PlotLegend),
       hover_(nullptr) {
   chart_->addAxis(xAxis_, Qt::AlignBottom);
   xAxis_->setTickType(QValueAxis::TicksDynamic);
@@ -52,15 +53,8 @@ PlotWidget::PlotWidget(QWidget* parent)
   chart_->legend()->hide();
   view_->setRubberBand(QChartView::RectangleRubberBand);
   view_->setRenderHint(QPainter::Antialiasing);
-  legend_->setObjectName("legend");
-  legend_->setIconSize(QSize(28, 12));
-  legend_->setFrameShape(QFrame::NoFrame);
-  legend_->setSelectionMode(QAbstractItemView::NoSelection);
-  legend_->setToolTip(tr("Click a curve to hide or show it"));
-  connect(legend_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
-    const int i = legend_->row(item);
-    setSeriesVisible(i, !isSeriesVisible(i));
-  });
+  connect(legend_, &PlotLegend::entryClicked, this,
+          [this](int i) { setSeriesVisible(i, !isSeriesVisible(i)); });
   // the read-out: the x under the cursor, from the x axis's range over the plot area
   hover_ = new PlotHover(view_, [this](QPointF at) {
     const QRectF area = chart_->plotArea();
@@ -106,25 +100,16 @@ void PlotWidget::resizeEvent(QResizeEvent* event) {
 
 void PlotWidget::placeLegend() {
   // beside the chart when there is room, else under it with the entries flowing in rows
-  auto* box = static_cast<QBoxLayout*>(layout());
   const bool below = width() < kNarrowWidth;
-  if (below != legendBelow_ || legend_->maximumWidth() == QWIDGETSIZE_MAX) {
-    legendBelow_ = below;
-    box->setDirection(below ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
-    legend_->setFlow(below ? QListView::LeftToRight : QListView::TopToBottom);
-    legend_->setWrapping(below);
-    legend_->setResizeMode(below ? QListView::Adjust : QListView::Fixed);
-  }
-  if (below) {
-    legend_->setMinimumWidth(0);
-    legend_->setMaximumWidth(QWIDGETSIZE_MAX);
-    const int row = legend_->fontMetrics().height() + 6;
-    legend_->setFixedHeight(std::min(3, std::max(1, legend_->count())) * row + 6);
-  } else {
-    legend_->setMinimumHeight(0);
-    legend_->setMaximumHeight(QWIDGETSIZE_MAX);
-    legend_->setFixedWidth(legendWidth_);
-  }
+  if (below == legendBelow_) return;
+  legendBelow_ = below;
+  static_cast<QBoxLayout*>(layout())->setDirection(below ? QBoxLayout::TopToBottom
+                                                         : QBoxLayout::LeftToRight);
+  legend_->setBelow(below);
+}
+
+QListWidget* PlotWidget::legend() const {
+  return legend_;
 }
 
 bool PlotWidget::isLegendBelow() const {
@@ -153,7 +138,6 @@ void PlotWidget::applyPalette() {
     axis->setGridLineColor(mix(base, text, 0.15));
   }
   legend_->setPalette(p);
-  for (int i = 0; i < legend_->count(); ++i) styleEntry(i);
   hover_->applyPalette();
 }
 
@@ -225,47 +209,25 @@ void PlotWidget::rebuildSeries() {
     yAxes_[a]->setTitleText(QString::fromStdString(axisTitle(data_, groups, static_cast<int>(a))));
     yAxes_[a]->setTitleFont(titleFont);
   }
-  legend_->clear();
-  int widest = 0;
+  QStringList names;
+  std::vector<std::size_t> pens;
   for (std::size_t i = 0; i < data_.series.size(); ++i) {
     const PlotSeries& s = data_.series[i];
     auto* line = new QLineSeries;
     const QString name = QString::fromStdString(s.name);
     line->setName(name);
-    line->setPen(seriesPen(s.colour >= 0 ? static_cast<std::size_t>(s.colour) : i, 1.6));
+    line->setPen(
+        seriesPen(pens.emplace_back(s.colour >= 0 ? static_cast<std::size_t>(s.colour) : i), 1.6));
     chart_->addSeries(line);
     line->attachAxis(xAxis_);
     line->attachAxis(yAxes_[axisOf_[i]]);
     series_.push_back(line);
-    legend_->addItem(s.unit.empty() ? name : name + " [" + QString::fromStdString(s.unit) + "]");
-    styleEntry(static_cast<int>(series_.size()) - 1);
-    widest = std::max(widest, legend_->fontMetrics().horizontalAdvance(legend_->item(i)->text()));
+    names << (s.unit.empty() ? name : name + " [" + QString::fromStdString(s.unit) + "]");
   }
-  legendWidth_ = std::min(widest + 60, 220);
-  placeLegend();
+  legend_->setEntries(names, pens);
   legend_->setVisible(!series_.empty());
   if (hover_ != nullptr) applyPalette();
   refresh();
-}
-
-void PlotWidget::styleEntry(int i) {
-  QListWidgetItem* item = legend_->item(i);
-  const bool shown = isSeriesVisible(i);
-  QPixmap mark(28, 12);
-  mark.fill(Qt::transparent);
-  QPainter painter(&mark);
-  painter.setRenderHint(QPainter::Antialiasing);
-  const int colour = data_.series[i].colour;
-  QPen pen = seriesPen(static_cast<std::size_t>(colour >= 0 ? colour : i), 2.5);
-  if (!shown) pen.setColor(legend_->palette().color(QPalette::Disabled, QPalette::Text));
-  painter.setPen(pen);
-  painter.drawLine(QPointF(1, 6), QPointF(27, 6));
-  painter.end();
-  item->setIcon(QIcon(mark));
-  item->setForeground(shown ? legend_->palette().color(QPalette::Text)
-                            : legend_->palette().color(QPalette::Disabled, QPalette::Text));
-  item->setToolTip(shown ? tr("%1: click to hide").arg(item->text())
-                         : tr("%1 (hidden): click to show").arg(item->text()));
 }
 
 bool PlotWidget::isSeriesVisible(int i) const {
@@ -275,7 +237,7 @@ bool PlotWidget::isSeriesVisible(int i) const {
 void PlotWidget::setSeriesVisible(int i, bool visible) {
   if (i < 0 || i >= static_cast<int>(series_.size())) return;
   series_[i]->setVisible(visible);
-  styleEntry(i);
+  legend_->setShown(i, visible);
   rescale();
 }
 

@@ -19,6 +19,7 @@ class QValueAxis;
 namespace bondsim::ui {
 
 class PlotHover;
+class PlotLegend;
 
 /// A live plot of one or more curves on Qt Charts: points are appended while a run goes on,
 /// the view zooms with a rubber band (and the wheel), and the plot exports as PNG, SVG, PDF
@@ -67,7 +68,7 @@ class PlotWidget : public QWidget {
   /// The chart, for tests and styling.
   QChart* chart() const { return chart_; }
   /// The legend beside the chart: one entry per curve, in order.
-  QListWidget* legend() const { return legend_; }
+  QListWidget* legend() const;
   /// Whether curve `series` is shown (false for an index out of range).
   bool isSeriesVisible(int series) const;
   /// Shows or hides curve `series` (what a click on its legend entry does) and rescales.
@@ -100,7 +101,6 @@ class PlotWidget : public QWidget {
   void rebuildSeries();
   void rescale();
   void updateTicks();
-  void styleEntry(int series);
 
   PlotData data_;
   std::vector<std::size_t> shown_;  ///< points already pushed to each QLineSeries
@@ -110,13 +110,11 @@ class PlotWidget : public QWidget {
   std::vector<QValueAxis*> yAxes_;
   std::vector<int> axisOf_;  ///< y axis of each curve
   std::vector<QLineSeries*> series_;
-  QListWidget* legend_;
+  PlotLegend* legend_;
   PlotHover* hover_;
-  QRectF lastArea_;  ///< plot area of the last equal-aspect rescale, px
-  bool rescaling_ = false;
-  int legendWidth_ = 0;  ///< the legend's width beside the chart, px
-  bool legendBelow_ =
-      false;  ///< the legend is under the chart  ///< guards against re-entry from plotAreaChanged
+  QRectF lastArea_;           ///< plot area of the last equal-aspect rescale, px
+  bool rescaling_ = false;    ///< guards against re-entry from plotAreaChanged
+  bool legendBelow_ = false;  ///< the legend is under the chart
 };
 
 }  // namespace bondsim::ui
