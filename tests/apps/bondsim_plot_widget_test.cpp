@@ -1,11 +1,13 @@
 // the live plot widget of libs/ui: points, zoom, PNG, SVG, PDF and CSV export, legend,
 // colours, ticks, one y axis per unit, the hover read-out, the palette
+#include <QApplication>
 #include <QChart>
 #include <QChartView>
 #include <QFile>
 #include <QImage>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
@@ -292,8 +294,16 @@ class PlotWidgetTest : public QObject {
     const QPointF at = chart->mapToPosition(QPointF(4, 40), chart->series().at(0));
     const QPoint pos = plot.view()->mapFromScene(chart->mapToScene(at));
     QVERIFY(!plot.isCrosshairShown());
-    QTest::mouseMove(plot.view()->viewport(), pos);
-    QTRY_VERIFY_WITH_TIMEOUT(plot.isCrosshairShown(), 10000);
+    // a mouse move sent to the viewport, as the window system delivers it (QTest::mouseMove
+    // warps the shared X pointer, which another test's window may be under)
+    QWidget* viewport = plot.view()->viewport();
+    const auto moveTo = [viewport](QPoint at) {
+      QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(viewport, &move);
+    };
+    moveTo(pos);
+    QVERIFY(plot.isCrosshairShown());
     const QStringList lines = plot.hoverText().split('\n');
     QCOMPARE(lines.size(), 3);  // the time, then "up" and "down"; "off" is hidden
     QVERIFY2(lines[0].startsWith("time [s] = "), qPrintable(lines[0]));
@@ -305,8 +315,14 @@ class PlotWidgetTest : public QObject {
     auto* label = plot.view()->viewport()->findChild<QWidget*>("readout");
     QVERIFY(label != nullptr && label->isVisible());
     // outside the plot area: nothing
-    QTest::mouseMove(plot.view()->viewport(), QPoint(2, 2));
-    QTRY_VERIFY_WITH_TIMEOUT(!plot.isCrosshairShown(), 10000);
+    moveTo(QPoint(2, 2));
+    QVERIFY(!plot.isCrosshairShown());
+    // and leaving the view hides it too
+    moveTo(pos);
+    QVERIFY(plot.isCrosshairShown());
+    QEvent leave(QEvent::Leave);
+    QApplication::sendEvent(viewport, &leave);
+    QVERIFY(!plot.isCrosshairShown());
     QCOMPARE(plot.hoverText(), QString());
     QCOMPARE(plot.hoverAt(QPoint(2, 2)), QString());
     QVERIFY(plot.hoverAt(pos).startsWith("time [s] = "));

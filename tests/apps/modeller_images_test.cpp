@@ -40,7 +40,9 @@ class ModellerImagesTest : public QObject {
     for (const QString& name : shown) {
       const QImage image(dir.filePath(name));
       QVERIFY2(!image.isNull(), qPrintable(name + " was not taken:\n" + log));
-      const QString problem = trivialImageProblem(image, 1000, 700);
+      // the windows are 1280x800 or more; the Run dialog is a dialog
+      const bool dialog = name == "modeller_run_dialog.png";
+      const QString problem = trivialImageProblem(image, dialog ? 400 : 1000, dialog ? 300 : 700);
       QVERIFY2(problem.isEmpty(), qPrintable(name + ": " + problem));
     }
   }
