@@ -24,6 +24,7 @@
 #include "component_item.h"
 #include "diagram_export.h"
 #include "diagram_geometry.h"
+#include "diagram_print.h"
 #include "diagram_scene.h"
 #include "diagram_view.h"
 #include "document_tab.h"
@@ -36,6 +37,7 @@
 #include "plot_panel.h"
 #include "port_edits.h"
 #include "run_panel.h"
+#include "variables_browser.h"
 
 namespace bondsim::modeller {
 
@@ -70,10 +72,12 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     addDockWidget(area, d);
     return d;
   };
-  QDockWidget* docks[] = {dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
-                          dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
-                          dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
-                          dock(tr("Plots"), plots_, Qt::RightDockWidgetArea)};
+  QDockWidget* docks[] = {
+      dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
+      dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
+      dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
+      dock(tr("Plots"), plots_, Qt::RightDockWidgetArea),
+      dock(tr("Variables"), plots_->variablesBrowser(), Qt::LeftDockWidgetArea)};
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
     // a part chosen without a place goes to the free spot nearest the middle of the view
     if (DocumentTab* t = currentTab()) {
@@ -121,6 +125,11 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
                   tr("SVG pictures (*.svg);;PDF documents (*.pdf);;PNG images (*.png)"));
               if (!f.isEmpty()) exportDiagram(f);
             });
+  addAction(file, "print", tr("&Print..."), QKeySequence::Print, [this] {
+    if (DocumentTab* t = currentTab())
+      if (const QString problem = printDiagramWithDialog(*t->scene(), this); !problem.isEmpty())
+        statusBar()->showMessage(problem);
+  });
   file->addSeparator();
   quit_ = addAction(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -257,6 +266,9 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     bar->addAction(action(n));
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
+  // the docks give way to the canvas: narrow side columns, a short bottom row
+  resizeDocks({docks[0], docks[3]}, {170, 300}, Qt::Horizontal);
+  resizeDocks({docks[1]}, {130}, Qt::Vertical);
   initialLayout_ = saveState();
 }
 
