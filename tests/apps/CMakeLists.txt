@@ -95,6 +95,16 @@ bondsim_add_qtest(bondsim3d_tree_edit_test
   LABELS e2e)
 target_compile_definitions(bondsim3d_tree_edit_test PRIVATE FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+bondsim_add_qtest(bondsim3d_live_edit_test
+  SOURCES bondsim3d_live_edit_test.cpp
+  LIBS bondsim3d_app
+  LABELS e2e)
+
+bondsim_add_gtest(bondsim3d_playback_test
+  SOURCES bondsim3d_playback_test.cpp
+  LIBS bondsim3d_app bondsim_test_support
+  LABELS unit)
+
 bondsim_add_gtest(bondsim3d_tree_commands_test
   SOURCES bondsim3d_tree_commands_test.cpp
   LIBS bondsim3d_app

@@ -41,6 +41,23 @@ bool isChannelWord(const std::string& word) {
   return true;
 }
 
+// Qt's own options (QApplication reads them): -1 for none, else how many values follow
+int qtOptionValues(const std::string& a) {
+  static const char* const withValue[] = {
+      "-platform",    "-platformpluginpath", "-platformtheme", "-plugin",   "-qwindowgeometry",
+      "-qwindowicon", "-qwindowtitle",       "-display",       "-geometry", "-name",
+      "-style",       "-stylesheet",         "-session"};
+  static const char* const alone[] = {"-reverse", "-widgetcount", "-nograb", "-dograb", "-sync"};
+  for (const char* o : withValue) {
+    if (a == o) return 1;
+    if (a.rfind(std::string(o) + "=", 0) == 0) return 0;  // -style=Fusion
+  }
+  for (const char* o : alone) {
+    if (a == o) return 0;
+  }
+  return -1;
+}
+
 }  // namespace
 
 std::optional<std::string> parseCommandLine(const std::vector<std::string>& args,
@@ -53,7 +70,11 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
       into = args[++i];
       return std::nullopt;
     };
-    if (a == "--help" || a == "-h") {
+    if (const int n = qtOptionValues(a); n >= 0) {
+      // left to QApplication, e.g. -stylesheet dark.qss or -platformtheme gtk3
+      if (i + n >= args.size()) return "option " + a + " needs a value";
+      i += static_cast<size_t>(n);
+    } else if (a == "--help" || a == "-h") {
       out.help = true;
     } else if (a == "--sample") {
       out.sample = true;
@@ -183,6 +204,8 @@ std::string usageText() {
          "  --zoom F                     zoom the fitted camera by F (default 1)\n"
          "  --version                    print the version and exit\n"
          "  --help                       print this help and exit\n\n"
+         "Qt's own options pass through to the window, e.g. -stylesheet FILE.qss,\n"
+         "-platformtheme NAME, -style Fusion.\n\n"
          "Exit codes: 0 success, 1 a file or rendering error, 2 a command-line error.\n";
 }
 

@@ -31,6 +31,7 @@ void JointsDock::setDocument(SceneDocument* document) {
   document_ = document;
   if (document_ != nullptr) {
     connect(document_, &SceneDocument::sceneRebuilt, this, &JointsDock::rebuild);
+    connect(document_, &SceneDocument::sceneRefreshed, this, &JointsDock::rebuild);
     connect(document_, &SceneDocument::jointsChanged, this, &JointsDock::refreshValues);
   }
   rebuild();

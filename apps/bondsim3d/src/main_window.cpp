@@ -73,6 +73,7 @@ MainWindow::MainWindow(QWidget* parent)
   recLabel_->setObjectName("recordingLabel");
   recLabel_->hide();
   statusBar()->addPermanentWidget(recLabel_);
+  statusBar()->addPermanentWidget(timeLabel_);
   statusBar()->addPermanentWidget(pipeLabel_);
   connect(pipe_, &PipeController::statusChanged, pipeLabel_, &QLabel::setText);
   statusBar()->showMessage(tr("Ready"));
@@ -98,7 +99,7 @@ void MainWindow::createMenus() {
     QString error;
     if (!createScene(&error)) QMessageBox::warning(this, tr("Create 3D Scene"), error);
   });
-  create->setShortcut(QKeySequence(Qt::Key_F5));
+  create->setShortcut(QKeySequence::Refresh);  // F5
 
   sceneMenu->addSeparator();
   sceneMenu->addAction(tr("&Open Pipe..."), this, [this] {
@@ -111,6 +112,7 @@ void MainWindow::createMenus() {
     if (!pipe_->open(name, &error)) QMessageBox::warning(this, tr("Open Pipe"), error);
   });
   sceneMenu->addAction(tr("C&lose Pipe"), this, [this] { pipe_->close(); });
+  sceneMenu->addSeparator();
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   auto addView = [&](const QString& label, render::CameraView which, QKeySequence key) {
@@ -118,11 +120,14 @@ void MainWindow::createMenus() {
       if (SceneView* v = activeView()) v->setCameraView(which);
     });
     a->setShortcut(key);
+    return a;
   };
-  addView(tr("&Reset View"), render::CameraView::Iso, QKeySequence(Qt::CTRL | Qt::Key_R));
+  // Home, not Ctrl+R: the modeller's Ctrl+R rotates a component
+  resetView_ = addView(tr("&Reset View"), render::CameraView::Iso, QKeySequence(Qt::Key_Home));
   addView(tr("&Top"), render::CameraView::Top, QKeySequence(Qt::CTRL | Qt::Key_1));
   addView(tr("&Front"), render::CameraView::Front, QKeySequence(Qt::CTRL | Qt::Key_2));
   addView(tr("&Iso"), render::CameraView::Iso, QKeySequence(Qt::CTRL | Qt::Key_3));
+  createViewerControls(sceneMenu, view);
   view->addSeparator();
   view->addAction(joints_->toggleViewAction());
   view->addAction(probes_->toggleViewAction());
@@ -192,6 +197,11 @@ SceneDocument* MainWindow::addDocument(std::unique_ptr<SceneDocument> document, 
   });
   connect(model, &SceneDocument::sceneRebuilt, view,
           [view, model] { view->showScene(*model->liveScene()); });
+  connect(model, &SceneDocument::sceneRefreshed, view,
+          [view, model] { view->replaceScene(*model->liveScene()); });
+  connect(model, &SceneDocument::sceneError, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("3D scene not updated: %1").arg(message));
+  });
   connect(model, &SceneDocument::jointsChanged, view,
           [view, model] { view->updateTransforms(*model->liveScene()); });
   doc->window = mdi_->addSubWindow(view);

@@ -20,7 +20,9 @@ class QTabWidget;
 
 namespace bondsim::viewer {
 
+class DrivenMarker;
 class PipeController;
+class PlaybackMenu;
 
 class JointsDock;
 class ProbesDock;
@@ -66,6 +68,20 @@ class MainWindow : public QMainWindow {
   QAction* startVideoAction() const { return startVideo_; }
   /// File > End Video: enabled only while recording
   QAction* endVideoAction() const { return endVideo_; }
+  /// Scene > Pause, Step and Speed
+  PlaybackMenu* playback() const { return playback_; }
+  /// the status bar's simulated time and real-time factor of the pipe session
+  QLabel* timeLabel() const { return timeLabel_; }
+  /// the mark on the document window the pipe drives
+  DrivenMarker* drivenMarker() const { return marker_; }
+  /// View > Reset View (Home): the iso view, fitted
+  QAction* resetViewAction() const { return resetView_; }
+  /// View > Save Screenshot... (Ctrl+Shift+E, as Export Diagram in the modeller)
+  QAction* screenshotAction() const { return screenshot_; }
+  /// writes the active 3D view as a PNG to `path`; false with `error` naming the file
+  bool saveScreenshot(const QString& path, QString* error);
+  /// replaces the Save Screenshot file question (an empty answer cancels), e.g. in tests
+  void setScreenshotQuestion(std::function<QString()> ask) { askScreenshot_ = std::move(ask); }
   /// the status bar's red "● REC" indicator with the frame count; hidden when not recording
   QLabel* recordingLabel() const { return recLabel_; }
   /// View > Show Probe Trace (checkable): the live views draw the traced probe's path
@@ -122,6 +138,13 @@ class MainWindow : public QMainWindow {
   QMenu* traceMenu_ = nullptr;
   std::function<std::optional<RecordingRequest>(const RecordingRequest&, const QStringList&)>
       askVideo_;
+  PlaybackMenu* playback_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  DrivenMarker* marker_ = nullptr;
+  QAction* resetView_ = nullptr;
+  QAction* screenshot_ = nullptr;
+  std::function<QString()> askScreenshot_;
+  void createViewerControls(QMenu* scene, QMenu* view);
   void createVideoActions(QMenu* file);
   void createTraceActions(QMenu* view);
   void fillTraceMenu();

@@ -1,7 +1,10 @@
 #include "pipe_controller.h"
 
+#include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <thread>
 
 #include "bondsim/ipc/binding.h"
 #include "bondsim/ipc/channel_name.h"
@@ -14,15 +17,50 @@ namespace bondsim::viewer {
 
 PipeController::PipeController(MainWindow* window) : QObject(window), window_(window) {
   timer_.setInterval(16);
-  connect(&timer_, &QTimer::timeout, this, [this] {
-    // back-to-back frames within the budget, the rest of the time for the GUI
-    if (link_) link_->pollFor(std::chrono::milliseconds(10));
-  });
+  connect(&timer_, &QTimer::timeout, this, &PipeController::serve);
   status_ = tr("Pipe closed");
 }
 
 PipeController::~PipeController() {
   close();
+}
+
+void PipeController::serve() {
+  // back-to-back frames within the budget, the rest of the time for the GUI; a held or not yet
+  // due frame stays in the pipe, unanswered
+  using Clock = FrameGate::Clock;
+  const auto end = Clock::now() + std::chrono::milliseconds(10);
+  for (auto now = Clock::now(); link_ && now < end; now = Clock::now()) {
+    if (connected_ && !gate_.mayTake(now)) {
+      const std::optional<Clock::time_point> due = gate_.nextDue();
+      if (!due || *due >= end) return;
+      std::this_thread::sleep_until(*due);
+      continue;
+    }
+    if (!link_->poll(std::chrono::ceil<std::chrono::milliseconds>(end - now))) return;
+  }
+}
+
+void PipeController::setPaused(bool paused) {
+  if (gate_.paused() == paused) return;
+  gate_.setPaused(paused);
+  emit pausedChanged(paused);
+  emit readoutChanged(readoutText());
+}
+
+void PipeController::step() {
+  const bool was = gate_.paused();
+  gate_.step();
+  if (!was) emit pausedChanged(true);
+  emit readoutChanged(readoutText());
+}
+
+void PipeController::setSpeed(double factor) {
+  gate_.setSpeed(factor);
+}
+
+QString PipeController::readoutText() const {
+  return QString::fromStdString(readout_.text(gate_.paused()));
 }
 
 void PipeController::setStatus(const QString& text) {
@@ -50,14 +88,21 @@ bool PipeController::open(const QString& name, QString* error) {
     if (report.ok) {
       sessionFrames_ = 0;
       frameRate_ = 0;
+      driven_ = doc;
+      model_ = hello.modelName;
+      gate_.restart();
+      readout_.restart();
+      emit readoutChanged(QString());
       emit sessionStarted(doc);
     }
     return report;
   };
   handlers.onFrame = [this](const ipc::Frame& frame) {
     std::vector<ipc::ProbePoint> reply;
-    SceneDocument* doc = window_->activeDocument();
-    if (doc == nullptr || doc->liveScene() == nullptr) return reply;
+    SceneDocument* doc = driven_.data();
+    if (doc == nullptr || doc->liveScene() == nullptr) {
+      throw std::runtime_error("the document the simulator drives was closed");
+    }
     std::map<std::string, double> values;
     for (size_t i = 0; i < joints_.size() && i < frame.jointValues.size(); ++i) {
       values[joints_[i]] = frame.jointValues[i];
@@ -69,11 +114,16 @@ bool PipeController::open(const QString& name, QString* error) {
     }
     lastTime_ = frame.time;
     ++sessionFrames_;
+    const auto now = FrameGate::Clock::now();
+    gate_.taken(frame.time, now);
+    readout_.frame(frame.time, now);
+    emit readoutChanged(readoutText());
     emit frameApplied(doc, frame.time);  // e.g. a recording renders it before the reply
     const auto& instance = doc->liveScene()->instance();
     const std::vector<ProbeReading> all = doc->probes();
     for (const std::string& p : probes_) {
       const int i = instance.findProbe(p);
+      if (i < 0) throw std::runtime_error("the edited scene has no probe '" + p + "'");
       reply.push_back({all[i].world.x, all[i].world.y, all[i].world.z});
     }
     ++frames_;

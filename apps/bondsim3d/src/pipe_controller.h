@@ -1,11 +1,16 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <QTimer>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "frame_gate.h"
+#include "scene_document.h"
+#include "time_readout.h"
 
 namespace bondsim::ipc {
 class ViewerLink;
@@ -14,11 +19,13 @@ class ViewerLink;
 namespace bondsim::viewer {
 
 class MainWindow;
-class SceneDocument;
 
 /// The viewer's end of the pipe in the GUI: Open Pipe creates the channel, a
-/// timer polls it from the event loop, each frame moves the active document's
-/// scene and is answered with its probes; Close Pipe ends it.
+/// timer polls it from the event loop, a simulator binds to the active document
+/// (which it then drives until the session ends, whichever document is active), each
+/// frame moves that document's scene and is answered with its probes; Close Pipe ends
+/// it. Pause holds the frames in the pipe unanswered (the simulator waits for its
+/// replies), Step lets one through, a speed factor paces them.
 class PipeController : public QObject {
   Q_OBJECT
 
@@ -42,6 +49,23 @@ class PipeController : public QObject {
   /// The simulator's frame rate, 1 / (simulated time between its last two frames), rounded;
   /// 0 before two frames of a session arrived.
   int frameRate() const { return frameRate_; }
+  /// The model name the current (or last) session's simulator gave in its hello.
+  const std::string& modelName() const { return model_; }
+  /// The document the current session drives; nullptr when none.
+  SceneDocument* drivenDocument() const { return connected_ ? driven_.data() : nullptr; }
+
+  /// Holds the frames (the simulator waits, up to its --viewer-timeout) or lets them pass.
+  void setPaused(bool paused);
+  /// True while frames are held.
+  bool isPaused() const { return gate_.paused(); }
+  /// Lets one frame through (pausing first when running).
+  void step();
+  /// Simulated seconds per wall second shown; 0 takes frames as the simulator sends them.
+  void setSpeed(double factor);
+  /// The speed factor; 0 for "as sent".
+  double speed() const { return gate_.speed(); }
+  /// "t = 12.350 s  1.00× real time" for the current session; empty before its first frame.
+  QString readoutText() const;
 
  signals:
   /// The connection state changed; `text` is for the status bar.
@@ -54,9 +78,14 @@ class PipeController : public QObject {
   void frameApplied(SceneDocument* document, double time);
   /// Close Pipe (or the controller's end) removed the channel.
   void closed();
+  /// Pause was switched on or off.
+  void pausedChanged(bool paused);
+  /// The time read-out changed (a frame, a pause, a new session); `text` as readoutText().
+  void readoutChanged(const QString& text);
 
  private:
   void setStatus(const QString& text);
+  void serve();
 
   MainWindow* window_;
   std::unique_ptr<ipc::ViewerLink> link_;
@@ -68,7 +97,11 @@ class PipeController : public QObject {
   bool connected_ = false;
   double lastTime_ = 0.0;  // s, simulated time of the session's last frame
   long sessionFrames_ = 0;
-  int frameRate_ = 0;  // frames per simulated second
+  int frameRate_ = 0;               // frames per simulated second
+  QPointer<SceneDocument> driven_;  // the document the session bound to
+  std::string model_;               // the session's model name
+  FrameGate gate_;
+  TimeReadout readout_;
 };
 
 }  // namespace bondsim::viewer

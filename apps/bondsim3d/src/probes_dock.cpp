@@ -23,6 +23,7 @@ void ProbesDock::setDocument(SceneDocument* document) {
   document_ = document;
   if (document_ != nullptr) {
     connect(document_, &SceneDocument::sceneRebuilt, this, &ProbesDock::refresh);
+    connect(document_, &SceneDocument::sceneRefreshed, this, &ProbesDock::refresh);
     connect(document_, &SceneDocument::jointsChanged, this, &ProbesDock::refresh);
   }
   refresh();

@@ -11,6 +11,8 @@ namespace bondsim::viewer {
 SceneDocument::SceneDocument(scene::Document document, QString path, QObject* parent)
     : QObject(parent), document_(std::move(document)), path_(std::move(path)) {
   connect(&undo_, &QUndoStack::indexChanged, this, &SceneDocument::treeChanged);
+  // the 3D scene follows every edit (after the tree views, which listen to treeChanged)
+  connect(&undo_, &QUndoStack::indexChanged, this, &SceneDocument::refreshAfterEdit);
   connect(&undo_, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(!clean); });
 }
@@ -89,16 +91,49 @@ bool SceneDocument::saveAs(const QString& file, QString* error) {
   return true;
 }
 
-void SceneDocument::createScene() {
+std::unique_ptr<LiveScene> SceneDocument::resolveTree() const {
   // an unmodified file is loaded as it is on disk; an edited tree through a temporary copy
-  std::unique_ptr<LiveScene> fresh =
-      (!path_.isEmpty() && !isModified())
-          ? LiveScene::fromFile(path_.toStdString())
-          : LiveScene::fromTree(*document_.root, path_.isEmpty()
-                                                     ? std::filesystem::path(title().toStdString())
-                                                     : std::filesystem::path(path_.toStdString()));
-  live_ = std::move(fresh);
+  if (!path_.isEmpty() && !isModified()) return LiveScene::fromFile(path_.toStdString());
+  return LiveScene::fromTree(*document_.root, path_.isEmpty()
+                                                  ? std::filesystem::path(title().toStdString())
+                                                  : std::filesystem::path(path_.toStdString()));
+}
+
+void SceneDocument::createScene() {
+  live_ = resolveTree();
   emit sceneRebuilt();
+}
+
+void SceneDocument::refreshScene() {
+  std::unique_ptr<LiveScene> fresh = resolveTree();
+  if (live_) {
+    // the joints that survive the edit keep their values (by path), unless the edit changed
+    // the joint's own starting value
+    const scene::Kinematics& old = live_->kinematics();
+    const scene::Kinematics oldStart(live_->instance());
+    const scene::Kinematics& now = fresh->kinematics();
+    std::map<std::string, double> kept;
+    for (std::size_t i = 0; i < old.jointCount(); ++i) {
+      for (std::size_t j = 0; j < now.jointCount(); ++j) {
+        if (now.jointPath(j) == old.jointPath(i) && now.jointValue(j) == oldStart.jointValue(i)) {
+          kept[old.jointPath(i)] = old.jointValue(i);
+        }
+      }
+    }
+    fresh->applyJointValues(kept);
+  }
+  live_ = std::move(fresh);
+  emit sceneRefreshed();
+}
+
+void SceneDocument::refreshAfterEdit() {
+  // a new model gets its first scene once it holds something
+  if (!live_ && document_.root->children.empty()) return;
+  try {
+    refreshScene();
+  } catch (const std::exception& e) {
+    emit sceneError(QString::fromStdString(e.what()));
+  }
 }
 
 void SceneDocument::applyJointValues(const std::map<std::string, double>& values) {

@@ -61,6 +61,11 @@ class SceneDocument : public QObject {
   /// builds (or rebuilds) the resolved scene from the tree; throws scene::SceneError naming
   /// file and line; the previous scene stays when it throws
   void createScene();
+  /// rebuilds the resolved scene from the edited tree keeping every joint value whose path
+  /// still exists, and announces sceneRefreshed() (the views keep camera and trace); throws
+  /// scene::SceneError naming file and line, and then the previous scene stays. Every edit,
+  /// undo and redo calls it once a scene exists; a failure is announced by sceneError()
+  void refreshScene();
   /// the resolved scene; nullptr before createScene()
   LiveScene* liveScene() const { return live_.get(); }
   /// sets joints by path (rad or m), updates kinematics and announces jointsChanged(); throws
@@ -74,8 +79,13 @@ class SceneDocument : public QObject {
  signals:
   /// the tree changed (edit, undo or redo)
   void treeChanged();
-  /// a new 3D scene was built
+  /// a new 3D scene was built (Create 3D Scene: views reset camera and trace)
   void sceneRebuilt();
+  /// the scene was rebuilt after an edit, joint values kept (views keep camera and trace)
+  void sceneRefreshed();
+  /// an edit left a tree that does not resolve; `message` names file, line and element; the
+  /// previous scene stays
+  void sceneError(const QString& message);
   /// joint values changed: transforms and probes moved
   void jointsChanged();
   /// the modified state changed
@@ -83,6 +93,8 @@ class SceneDocument : public QObject {
 
  private:
   void push(QUndoCommand* command);
+  std::unique_ptr<LiveScene> resolveTree() const;
+  void refreshAfterEdit();
 
   scene::Document document_;
   QString path_;

@@ -56,6 +56,24 @@ void SceneView::showScene(const LiveScene& scene) {
   vtk_->update();
 }
 
+void SceneView::replaceScene(const LiveScene& scene) {
+  if (!actors_) {
+    showScene(scene);
+    return;
+  }
+  auto fresh = std::make_unique<render::SceneActors>(scene.instance(), scene.kinematics());
+  for (const render::SceneActor& a : actors_->actors()) vtk_->renderer()->RemoveActor(a.actor);
+  fresh->addTo(vtk_->renderer());
+  actors_ = std::move(fresh);
+  const int probes = static_cast<int>(scene.instance().probes.size());
+  if (traceProbe_ >= probes || traceProbe_ < 0) {
+    traceProbe_ = probes > 0 ? 0 : -1;
+    trace_.clear();
+  }
+  vtk_->renderer()->ResetCameraClippingRange();
+  vtk_->update();
+}
+
 void SceneView::updateTransforms(const LiveScene& scene) {
   if (!actors_) return;
   actors_->updateTransforms(scene.kinematics());

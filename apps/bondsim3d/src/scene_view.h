@@ -32,6 +32,10 @@ class SceneView : public QWidget {
 
   /// replaces the actors by those of `scene` (one per render element) and resets the camera
   void showScene(const LiveScene& scene);
+  /// replaces the actors by those of the edited `scene`, keeping the camera and the trace (a
+  /// trace whose probe is gone starts afresh on the first probe); the first scene is shown as
+  /// showScene does
+  void replaceScene(const LiveScene& scene);
   /// moves the actors to the scene's current joint values (transforms only) and repaints
   void updateTransforms(const LiveScene& scene);
   /// moves the camera to a standard viewpoint, fitted to the scene and zoomed by `zoom`

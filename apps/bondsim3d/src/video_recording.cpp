@@ -92,6 +92,10 @@ bool VideoRecording::start(SceneDocument* document, SceneView* view,
     stop();
     emit message(tr("the 3D scene was rebuilt: recording ended"));
   });
+  connect(document, &SceneDocument::sceneRefreshed, this, [this] {
+    stop();
+    emit message(tr("the 3D scene was edited: recording ended"));
+  });
   connect(document, &QObject::destroyed, this, [this] { stop(); });
   emit recordingChanged(true);
   emit framesChanged(0);
