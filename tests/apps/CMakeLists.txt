@@ -128,6 +128,15 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
 
+bondsim_add_qtest(bondsim3d_playback_pipe_test
+  SOURCES bondsim3d_playback_pipe_test.cpp
+  LIBS bondsim3d_app
+  LABELS ipc e2e)
+target_compile_definitions(bondsim3d_playback_pipe_test PRIVATE
+  DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(bondsim3d_playback_pipe_test bondsim-cli)
+
 # the viewer's File > Start Video / End Video with a real simulator, checked with ffprobe
 bondsim_add_qtest(bondsim3d_video_record_test
   SOURCES bondsim3d_video_record_test.cpp
