@@ -128,6 +128,12 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
 
+# View > Save Screenshot; one shortcut scheme across the viewer and the modeller
+bondsim_add_qtest(bondsim3d_view_menu_test
+  SOURCES bondsim3d_view_menu_test.cpp
+  LIBS bondsim3d_app bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim3d_playback_pipe_test
   SOURCES bondsim3d_playback_pipe_test.cpp
   LIBS bondsim3d_app

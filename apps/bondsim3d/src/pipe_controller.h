@@ -67,7 +67,7 @@ class PipeController : public QObject {
   /// "t = 12.350 s  1.00× real time" for the current session; empty before its first frame.
   QString readoutText() const;
 
- signals:
+ Q_SIGNALS:
   /// The connection state changed; `text` is for the status bar.
   void statusChanged(const QString& text);
   /// A simulator bound to `document`'s scene; its frames follow.

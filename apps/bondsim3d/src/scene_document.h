@@ -76,7 +76,7 @@ class SceneDocument : public QObject {
   /// every probe's world position at the current joint values; empty without a scene
   std::vector<ProbeReading> probes() const;
 
- signals:
+ Q_SIGNALS:
   /// the tree changed (edit, undo or redo)
   void treeChanged();
   /// a new 3D scene was built (Create 3D Scene: views reset camera and trace)

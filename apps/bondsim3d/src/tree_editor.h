@@ -62,7 +62,7 @@ class TreeEditor : public QObject {
   /// applies an edited attribute value, after AttributeSpec::validate; returns the problem
   QString applyValue(const ElementPath& element, int attribute, const QString& value);
 
- signals:
+ Q_SIGNALS:
   /// a user-facing message (status bar)
   void message(const QString& text);
 

@@ -41,7 +41,7 @@ class TreePane : public QTreeWidget {
   /// item role holding the raw attribute value (what the in-place editor shows)
   static constexpr int kValueRole = Qt::UserRole + 4;
 
- signals:
+ Q_SIGNALS:
   /// the user finished editing attribute `attribute` of `element` with text `value`
   void attributeEdited(const bondsim::viewer::ElementPath& element, int attribute,
                        const QString& value);

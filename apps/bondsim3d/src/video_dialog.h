@@ -49,7 +49,7 @@ class StartVideoDialog : public QDialog {
   /// the probe to trace
   QComboBox* probeBox() const { return probe_; }
 
- public slots:
+ public Q_SLOTS:
   /// accepts only a valid request, else shows why
   void accept() override;
 

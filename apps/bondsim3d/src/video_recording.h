@@ -78,7 +78,7 @@ class VideoRecording : public QObject {
   /// the offscreen recorder (nullptr when idle), e.g. for a screenshot of the recorded state
   render::SceneRecorder* recorder() const { return recorder_.get(); }
 
- signals:
+ Q_SIGNALS:
   /// recording started or stopped
   void recordingChanged(bool recording);
   /// a frame was written; `frames` so far
