@@ -14,6 +14,7 @@ add_library(bondsim3d_app STATIC
   src/main_window_controls.cpp
   src/main_window_files.cpp
   src/main_window_video.cpp
+  src/viewer_palette.cpp
   src/video_dialog.cpp
   src/view_screenshot.cpp
   src/video_recording.cpp

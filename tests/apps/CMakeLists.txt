@@ -134,6 +134,12 @@ bondsim_add_qtest(bondsim3d_view_menu_test
   LIBS bondsim3d_app bondsim_modeller_app
   LABELS e2e)
 
+# the viewer on a dark and a light palette; BONDSIM_DOC_IMAGES=DIR writes viewer_dark.png
+bondsim_add_qtest(bondsim3d_palette_test
+  SOURCES bondsim3d_palette_test.cpp
+  LIBS bondsim3d_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim3d_playback_pipe_test
   SOURCES bondsim3d_playback_pipe_test.cpp
   LIBS bondsim3d_app

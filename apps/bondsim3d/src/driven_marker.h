@@ -6,7 +6,6 @@
 #include <QString>
 #include <functional>
 
-
 namespace bondsim::viewer {
 
 class PipeController;

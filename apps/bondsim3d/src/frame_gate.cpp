@@ -57,8 +57,8 @@ void FrameGate::taken(double time, Clock::time_point now) {
   }
   // frames come at a fixed simulated spacing: the next one is due one spacing later
   const double spacing = previous && time > *previous ? time - *previous : 0.0;
-  due_ = onSchedule() + std::chrono::round<Clock::duration>(
-                            std::chrono::duration<double>(spacing / speed_));
+  due_ = onSchedule() +
+         std::chrono::round<Clock::duration>(std::chrono::duration<double>(spacing / speed_));
 }
 
 void FrameGate::restart() {

@@ -44,7 +44,7 @@ MainWindow::MainWindow(QWidget* parent)
   xml_->setReadOnly(true);
   xml_->setLineWrapMode(QPlainTextEdit::NoWrap);
   xml_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  new XmlHighlighter(xml_->document());
+  highlighter_ = new XmlHighlighter(xml_->document(), xml_->palette());
   tabs_->addTab(tree_, tr("Tree View"));
   tabs_->addTab(xml_, tr("XML Output"));
 

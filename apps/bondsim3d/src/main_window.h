@@ -29,6 +29,7 @@ class ProbesDock;
 class SceneView;
 class TreeEditor;
 class TreePane;
+class XmlHighlighter;
 
 /// the viewer's main window: Tree View and XML Output tabs on the left, the 3D document windows
 /// (several at once) on the right, Joints and Probes docks
@@ -124,6 +125,8 @@ class MainWindow : public QMainWindow {
  protected:
   /// asks about unsaved changes of every document before the window closes
   void closeEvent(QCloseEvent* event) override;
+  /// a new palette (theme) recolours the XML pane and the REC indicator
+  void changeEvent(QEvent* event) override;
   /// catches a document window's close to ask about unsaved changes
   bool eventFilter(QObject* watched, QEvent* event) override;
 
@@ -138,6 +141,7 @@ class MainWindow : public QMainWindow {
   QMenu* traceMenu_ = nullptr;
   std::function<std::optional<RecordingRequest>(const RecordingRequest&, const QStringList&)>
       askVideo_;
+  XmlHighlighter* highlighter_ = nullptr;
   PlaybackMenu* playback_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   DrivenMarker* marker_ = nullptr;

@@ -1,10 +1,12 @@
 // the main window's pipe playback (Pause, Step, Speed, time read-out, driven marker) and
-// View > Save Screenshot
+// View > Save Screenshot; colours that follow the palette
 #include <QAction>
+#include <QEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMdiSubWindow>
 #include <QMenu>
+#include <QPlainTextEdit>
 #include <QStatusBar>
 
 #include "driven_marker.h"
@@ -13,6 +15,7 @@
 #include "playback_menu.h"
 #include "scene_view.h"
 #include "view_screenshot.h"
+#include "xml_highlighter.h"
 
 namespace bondsim::viewer {
 
@@ -43,6 +46,16 @@ void MainWindow::createViewerControls(QMenu* scene, QMenu* view) {
     return QFileDialog::getSaveFileName(this, tr("Save Screenshot"), QString(),
                                         tr("PNG images (*.png)"));
   };
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  QMainWindow::changeEvent(event);
+  if (event->type() != QEvent::PaletteChange &&
+      event->type() != QEvent::ApplicationPaletteChange) {
+    return;
+  }
+  highlighter_->setPalette(palette());
+  showRecordingState();
 }
 
 bool MainWindow::saveScreenshot(const QString& path, QString* error) {

@@ -12,6 +12,7 @@
 #include "pipe_controller.h"
 #include "scene_view.h"
 #include "video_dialog.h"
+#include "viewer_palette.h"
 
 namespace bondsim::viewer {
 
@@ -144,9 +145,9 @@ void MainWindow::showRecordingState() {
   const long n = recording_->frames();
   const QString count = n == 1 ? tr("1 frame") : tr("%1 frames").arg(n);
   const QString state = recording_->isPaused() ? tr(" (paused)") : QString();
-  recLabel_->setText(QString("<span style=\"color:#d00000; font-weight:bold\">\u25cf REC</span>"
-                             "%1 %2")
-                         .arg(state, count));
+  recLabel_->setText(QString("<span style=\"color:%1; font-weight:bold\">\u25cf REC</span>"
+                             "%2 %3")
+                         .arg(viewerColours(palette()).warning.name(), state, count));
   recLabel_->setToolTip(recording_->file());
   recLabel_->show();
 }

@@ -1,10 +1,14 @@
 #include "tree_pane.h"
 
+#include "viewer_palette.h"
+
+#include <QEvent>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QSet>
 #include <QStyledItemDelegate>
 #include <QTimer>
+#include <QTreeWidgetItemIterator>
 
 #include "bondsim/scene/element.h"
 
@@ -62,6 +66,15 @@ TreePane::TreePane(QWidget* parent) : QTreeWidget(parent) {
   setContextMenuPolicy(Qt::ActionsContextMenu);
 }
 
+void TreePane::changeEvent(QEvent* event) {
+  QTreeWidget::changeEvent(event);
+  if (event->type() != QEvent::PaletteChange) return;
+  const QColor colour = viewerColours(palette()).attributeName;
+  for (QTreeWidgetItemIterator it(this); *it != nullptr; ++it) {
+    if ((*it)->data(0, kKindRole).toString() == "attribute") (*it)->setForeground(0, colour);
+  }
+}
+
 QTreeWidgetItem* TreePane::itemFor(const scene::Element& e, const ElementPath& path) {
   auto* item = new QTreeWidgetItem();
   const QString pathString = QString::fromStdString(pathText(path));
@@ -79,7 +92,7 @@ QTreeWidgetItem* TreePane::itemFor(const scene::Element& e, const ElementPath& p
     leaf->setData(0, kAttributeRole, static_cast<int>(i));
     leaf->setData(0, kValueRole, QString::fromStdString(a.value));
     leaf->setFlags(leaf->flags() | Qt::ItemIsEditable);
-    leaf->setForeground(0, QColor(0x8a, 0x3b, 0x12));
+    leaf->setForeground(0, viewerColours(palette()).attributeName);
   }
   for (size_t i = 0; i < e.children.size(); ++i) {
     ElementPath childPath = path;

@@ -46,6 +46,10 @@ class TreePane : public QTreeWidget {
   void attributeEdited(const bondsim::viewer::ElementPath& element, int attribute,
                        const QString& value);
 
+ protected:
+  /// a new palette (theme) recolours the attribute rows
+  void changeEvent(QEvent* event) override;
+
  private:
   QTreeWidgetItem* itemFor(const scene::Element& e, const ElementPath& path);
 };

@@ -1,5 +1,7 @@
 #include "video_dialog.h"
 
+#include "viewer_palette.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -80,7 +82,7 @@ StartVideoDialog::StartVideoDialog(const RecordingRequest& defaults, QSize viewS
   }
   probe_->setEnabled(trace_->isChecked());
   connect(trace_, &QCheckBox::toggled, probe_, &QWidget::setEnabled);
-  problem_->setStyleSheet("color: #b00000");
+  problem_->setStyleSheet(QString("color: %1").arg(viewerColours(palette()).warning.name()));
   problem_->hide();
 
   auto* form = new QFormLayout(this);

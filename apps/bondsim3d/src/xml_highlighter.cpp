@@ -1,23 +1,33 @@
 #include "xml_highlighter.h"
 
+#include "viewer_palette.h"
+
 namespace bondsim::viewer {
 
-XmlHighlighter::XmlHighlighter(QTextDocument* document) : QSyntaxHighlighter(document) {
+XmlHighlighter::XmlHighlighter(QTextDocument* document, const QPalette& palette)
+    : QSyntaxHighlighter(document) {
+  setPalette(palette);
+}
+
+void XmlHighlighter::setPalette(const QPalette& palette) {
+  const ViewerColours colours = viewerColours(palette);
   QTextCharFormat tag;
-  tag.setForeground(QColor(0x1f, 0x4e, 0x9c));
+  tag.setForeground(colours.tag);
   tag.setFontWeight(QFont::Bold);
   QTextCharFormat name;
-  name.setForeground(QColor(0x8a, 0x3b, 0x12));
+  name.setForeground(colours.attributeName);
   QTextCharFormat value;
-  value.setForeground(QColor(0x1c, 0x7c, 0x2e));
+  value.setForeground(colours.attributeValue);
   QTextCharFormat comment;
-  comment.setForeground(QColor(0x80, 0x80, 0x80));
+  comment.setForeground(colours.comment);
   comment.setFontItalic(true);
   // later rules win where they overlap
+  rules_.clear();
   rules_.push_back({QRegularExpression(R"(</?[A-Za-z_][\w.\-]*|/?>|<\?xml|\?>)"), tag});
   rules_.push_back({QRegularExpression(R"(\b[A-Za-z_][\w.\-]*(?==))"), name});
   rules_.push_back({QRegularExpression(R"("[^"]*")"), value});
   rules_.push_back({QRegularExpression(R"(<!--.*-->)"), comment});
+  rehighlight();
 }
 
 void XmlHighlighter::highlightBlock(const QString& text) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QPalette>
 #include <QRegularExpression>
 #include <QSyntaxHighlighter>
 
@@ -10,8 +11,10 @@ class XmlHighlighter : public QSyntaxHighlighter {
   Q_OBJECT
 
  public:
-  /// Highlights the given document.
-  explicit XmlHighlighter(QTextDocument* document);
+  /// Highlights the given document in colours legible on `palette` (viewerColours()).
+  XmlHighlighter(QTextDocument* document, const QPalette& palette);
+  /// Takes the colours for a new palette (e.g. a theme change) and highlights again.
+  void setPalette(const QPalette& palette);
 
  protected:
   /// colours one line
