@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "bondsim/render/rgb_image.h"
 #include "run_process.h"
@@ -57,6 +58,28 @@ TEST(Bondsim3dScreenshot, WholeWindowScreenshotHasTheWindowSize) {
   const auto image = readPng(png);
   EXPECT_EQ(image.width(), 900);
   EXPECT_EQ(image.height(), 600);
+}
+
+// Qt's own -style and -stylesheet reach QApplication: a dark style sheet darkens the window
+TEST(Bondsim3dScreenshot, QtStyleOptionsPassThroughToTheWindow) {
+  const std::string qss = out("dark.qss");
+  {
+    std::ofstream sheet(qss);
+    sheet << "QWidget { background-color: #202020; color: #e0e0e0; }\n";
+  }
+  const std::string png = out("window_dark.png");
+  const auto r =
+      runProcess(BONDSIM3D, {"-style", "Fusion", "-stylesheet", qss, "--window-screenshot", png,
+                             "--size", "900x600", std::string(FIXTURES) + "/two_boxes.xml"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto image = readPng(png);
+  ASSERT_EQ(image.width(), 900);
+  // the bottom of the tree pane, left of the 3D view: the sheet's background
+  EXPECT_LE(channelDistance(image.pixel(60, 560), Rgb{32, 32, 32}), 4);
+  // without its value, -stylesheet is a command-line error, not a file name
+  const auto bad = runProcess(BONDSIM3D, {"--window-screenshot", png, "-stylesheet"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.output.find("option -stylesheet needs a value"), std::string::npos) << bad.output;
 }
 
 TEST(Bondsim3dScreenshot, BadSceneNamesFileAndLineAndFails) {
