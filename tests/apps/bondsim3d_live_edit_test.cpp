@@ -137,7 +137,9 @@ class LiveEditTest : public QObject {
     const QString shown = w.statusBar()->currentMessage();
     QVERIFY2(shown.startsWith("3D scene not updated: "), qPrintable(shown));
     QVERIFY2(shown.contains("NestedArm.xml"), qPrintable(shown));
-    QVERIFY2(shown.contains("77"), qPrintable(shown));
+    QVERIFY2(shown.contains("<render>: ref 77 does not name a body or assembly above it"),
+             qPrintable(shown));
+    qInfo("%s", qPrintable(shown));
     QVERIFY2(!shown.contains(".bondsim3d-"), qPrintable(shown));
     QCOMPARE(w.activeView()->actorCount(), 4);
     const auto& k = w.activeDocument()->liveScene()->kinematics();
