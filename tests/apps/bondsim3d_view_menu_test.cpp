@@ -8,11 +8,16 @@
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeWidget>
 
 #include "bondsim/ui/surface_format.h"
+#include "bondsim/ui/vtk_widget.h"
 #include "main_window.h"
 #include "modeller_window.h"
+#include "pipe_controller.h"
+#include "playback_menu.h"
 #include "scene_view.h"
+#include "tree_pane.h"
 
 using namespace bondsim::viewer;
 
@@ -94,6 +99,47 @@ class ViewMenuTest : public QObject {
     QVERIFY(!w.saveScreenshot(dir.filePath("hidden.png"), &error));
     QVERIFY2(error.contains("the 3D view is not shown"), qPrintable(error));
     QVERIFY(!QFile::exists(dir.filePath("hidden.png")));
+  }
+
+  // the tree keeps its own Home; the playback keys work once the 3D view is clicked
+  void keysReachThePlaybackFromTheView() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
+             qPrintable(error));
+    QApplication::setActiveWindow(&w);
+    w.treePane()->setFocus();
+    QTRY_VERIFY(w.treePane()->hasFocus());
+    int resets = 0;
+    connect(w.resetViewAction(), &QAction::triggered, this, [&resets] { ++resets; });
+    QTreeWidgetItem* first = w.treePane()->topLevelItem(0);
+    w.treePane()->setCurrentItem(first->child(2));
+    QTest::keyClick(w.treePane(), Qt::Key_Home);
+    QCOMPARE(w.treePane()->currentItem(), first);  // the tree's Home, not Reset View
+    QCOMPARE(resets, 0);
+    // a click into the 3D view takes the keyboard
+    QWidget* vtk = w.activeView()->vtkWidget();
+    QTest::mouseClick(vtk, Qt::LeftButton, {}, vtk->rect().center());
+    QTRY_VERIFY(vtk->hasFocus());
+    QTest::keyClick(vtk, Qt::Key_Home);
+    QCOMPARE(resets, 1);
+    QVERIFY(!w.pipe()->isPaused());
+    QTest::keyClick(vtk, Qt::Key_Space);
+    QVERIFY(w.pipe()->isPaused());
+    QTest::keyClick(vtk, Qt::Key_Space);
+    QVERIFY(!w.pipe()->isPaused());
+    QTest::keyClick(vtk, Qt::Key_Period);
+    QVERIFY(w.pipe()->isPaused());  // a step pauses first
+    QVERIFY(w.playback()->pauseAction()->isChecked());
+    QTest::keyClick(vtk, Qt::Key_BracketRight);  // from "as sent" to 1x, then 2x
+    QCOMPARE(w.pipe()->speed(), 1.0);
+    QTest::keyClick(vtk, Qt::Key_BracketRight);
+    QCOMPARE(w.pipe()->speed(), 2.0);
+    QTest::keyClick(vtk, Qt::Key_BracketLeft);
+    QTest::keyClick(vtk, Qt::Key_BracketLeft);
+    QCOMPARE(w.pipe()->speed(), 0.5);
   }
 
   void bothAppsFollowOneShortcutScheme() {

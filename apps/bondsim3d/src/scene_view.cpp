@@ -20,6 +20,8 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), vtk_(new ui::VtkWidget(
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtk_);
   vtk_->renderer()->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  // a click into the view takes the keyboard from the tree (Home, Space, ... act on the view)
+  vtk_->setFocusPolicy(Qt::ClickFocus);
   trace_.setVisible(false);
 }
 

@@ -4,6 +4,7 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QSet>
 #include <QStyledItemDelegate>
@@ -64,6 +65,19 @@ TreePane::TreePane(QWidget* parent) : QTreeWidget(parent) {
   setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   setItemDelegate(new ValueDelegate(this));
   setContextMenuPolicy(Qt::ActionsContextMenu);
+}
+
+bool TreePane::event(QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    const bool move = key->key() == Qt::Key_Home || key->key() == Qt::Key_End ||
+                      key->key() == Qt::Key_PageUp || key->key() == Qt::Key_PageDown;
+    if (move && key->modifiers() == Qt::NoModifier) {
+      event->accept();
+      return true;
+    }
+  }
+  return QTreeWidget::event(event);
 }
 
 void TreePane::changeEvent(QEvent* event) {

@@ -49,6 +49,9 @@ class TreePane : public QTreeWidget {
  protected:
   /// a new palette (theme) recolours the attribute rows
   void changeEvent(QEvent* event) override;
+  /// keeps Home, End, Page Up and Page Down for moving in the tree while it has the keyboard
+  /// (elsewhere Home is View > Reset View)
+  bool event(QEvent* event) override;
 
  private:
   QTreeWidgetItem* itemFor(const scene::Element& e, const ElementPath& path);
