@@ -91,6 +91,7 @@ class LiveEditTest : public QObject {
     QCOMPARE(cameraPosition(view), camera);
     QCOMPARE(view->trace().size(), tracePoints);
     QCOMPARE(view->actorCount(), 4);
+    QCOMPARE(view->actors()->geometryBuilds(), 0);  // a colour: no geometry built again
     // the pixels show it
     const QImage after = view->vtkWidget()->grabFramebuffer();
     QVERIFY2(greenPixels(after) > 50, qPrintable(QString::number(greenPixels(after))));

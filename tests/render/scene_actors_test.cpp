@@ -91,3 +91,44 @@ TEST(SceneActors, RobotinoHasAnActorForEveryVisual) {
 
 }  // namespace
 }  // namespace bondsim::render
+
+namespace bondsim::render {
+namespace {
+
+// an edit that changes colours only builds no geometry; a changed body builds only its visual
+TEST(SceneActors, AnEditedSceneBuildsOnlyTheGeometryThatChanged) {
+  const std::filesystem::path file =
+      std::filesystem::path(BONDSIM_SOURCE_DIR) / "tests/render/data/Robots/NestedArm.xml";
+  const auto before = scene::loadScene(file);
+  const scene::Kinematics k0(before);
+  const SceneActors first(before, k0);
+  ASSERT_EQ(first.geometryBuilds(), 4);
+
+  auto recoloured = scene::loadScene(file);
+  recoloured.visuals[3].colour = {0.0, 1.0, 0.0};
+  const scene::Kinematics k1(recoloured);
+  const SceneActors second(recoloured, k1, first);
+  EXPECT_EQ(second.geometryBuilds(), 0);
+  ASSERT_EQ(second.actors().size(), 4u);
+  double rgb[3];
+  second.actors()[3].actor->GetProperty()->GetColor(rgb);
+  EXPECT_EQ(rgb[1], 1.0);
+  EXPECT_EQ(second.actors()[0].actor->GetMapper(), first.actors()[0].actor->GetMapper());
+
+  // the upper arm grows: its visual alone is built again, with the new length
+  auto longer = scene::loadScene(file);
+  const int upper = longer.visuals[1].items.front().body;
+  longer.bodies[static_cast<size_t>(upper)].size.x = 0.9;
+  const scene::Kinematics k2(longer);
+  const SceneActors third(longer, k2, second);
+  EXPECT_EQ(third.geometryBuilds(), 1);
+  EXPECT_NE(third.actors()[1].actor->GetMapper(), second.actors()[1].actor->GetMapper());
+  EXPECT_EQ(third.actors()[2].actor->GetMapper(), second.actors()[2].actor->GetMapper());
+  third.actors()[1].actor->GetMapper()->Update();
+  double bounds[6];
+  third.actors()[1].actor->GetMapper()->GetBounds(bounds);
+  EXPECT_NEAR(bounds[1] - bounds[0], 0.9, 1e-6);  // VTK keeps points as float
+}
+
+}  // namespace
+}  // namespace bondsim::render

@@ -63,7 +63,9 @@ void SceneView::replaceScene(const LiveScene& scene) {
     showScene(scene);
     return;
   }
-  auto fresh = std::make_unique<render::SceneActors>(scene.instance(), scene.kinematics());
+  // only the geometry that the edit changed is built again
+  auto fresh =
+      std::make_unique<render::SceneActors>(scene.instance(), scene.kinematics(), *actors_);
   for (const render::SceneActor& a : actors_->actors()) vtk_->renderer()->RemoveActor(a.actor);
   fresh->addTo(vtk_->renderer());
   actors_ = std::move(fresh);

@@ -2,6 +2,7 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -10,6 +11,10 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+
+#include <charconv>
+#include <map>
+#include <string>
 
 #include "bondsim/scene/body_mesh.h"
 #include "bondsim/scene/kinematics.h"
@@ -47,6 +52,35 @@ vtkSmartPointer<vtkPolyData> visualGeometry(const scene::SceneInstance& scene,
   return data;
 }
 
+// a number exactly, '.' as the decimal point
+void appendNumber(std::string& out, double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, r.ptr);
+  out += ' ';
+}
+
+// everything visualGeometry() reads for `visual`, as text
+std::string geometryKey(const scene::SceneInstance& scene, const scene::VisualNode& visual) {
+  std::string key;
+  for (const scene::VisualItem& item : visual.items) {
+    const scene::BodyNode& b = scene.bodies.at(static_cast<size_t>(item.body));
+    key += std::to_string(static_cast<int>(b.kind)) + ' ';
+    for (const double v : {b.size.x, b.size.y, b.size.z, b.radius, b.height, b.scale}) {
+      appendNumber(key, v);
+    }
+    key += std::to_string(b.resolution) + ' ';
+    for (const auto& rz : b.profile) {
+      appendNumber(key, rz[0]);
+      appendNumber(key, rz[1]);
+    }
+    key += b.stlFile.string() + '|';
+    for (const double v : item.offset) appendNumber(key, v);
+    key += ';';
+  }
+  return key;
+}
+
 // copies a row-major transform into a vtk matrix
 void setMatrix(vtkMatrix4x4* m, const scene::Transform& t) {
   for (int r = 0; r < 4; ++r) {
@@ -57,24 +91,44 @@ void setMatrix(vtkMatrix4x4* m, const scene::Transform& t) {
 }  // namespace
 
 SceneActors::SceneActors(const scene::SceneInstance& scene, const scene::Kinematics& kinematics) {
+  build(scene, kinematics, nullptr);
+}
+
+SceneActors::SceneActors(const scene::SceneInstance& scene, const scene::Kinematics& kinematics,
+                         const SceneActors& previous) {
+  build(scene, kinematics, &previous);
+}
+
+void SceneActors::build(const scene::SceneInstance& scene, const scene::Kinematics& kinematics,
+                        const SceneActors* previous) {
+  // the previous geometry by key, each taken at most once
+  std::multimap<std::string, vtkMapper*> old;
+  if (previous != nullptr) {
+    for (const SceneActor& a : previous->actors_) old.emplace(a.geometryKey, a.actor->GetMapper());
+  }
   actors_.reserve(scene.visuals.size());
   for (const scene::VisualNode& visual : scene.visuals) {
-    // smooth shading with sharp edges kept (feature angle 30 degrees)
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputData(visualGeometry(scene, visual));
-    normals->SetFeatureAngle(30.0);
-    normals->SplittingOn();
-    normals->ConsistencyOff();
-    normals->AutoOrientNormalsOff();
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
-    ++geometryBuilds_;
-
     SceneActor a;
+    a.geometryKey = geometryKey(scene, visual);
     a.label = visual.label;
     a.frame = visual.frame;
     a.actor = vtkSmartPointer<vtkActor>::New();
-    a.actor->SetMapper(mapper);
+    if (auto same = old.find(a.geometryKey); same != old.end()) {
+      a.actor->SetMapper(same->second);
+      old.erase(same);
+    } else {
+      // smooth shading with sharp edges kept (feature angle 30 degrees)
+      vtkNew<vtkPolyDataNormals> normals;
+      normals->SetInputData(visualGeometry(scene, visual));
+      normals->SetFeatureAngle(30.0);
+      normals->SplittingOn();
+      normals->ConsistencyOff();
+      normals->AutoOrientNormalsOff();
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(normals->GetOutputPort());
+      a.actor->SetMapper(mapper);
+      ++geometryBuilds_;
+    }
     a.actor->GetProperty()->SetColor(visual.colour.r, visual.colour.g, visual.colour.b);
     a.actor->GetProperty()->SetOpacity(visual.opacity);
     a.actor->GetProperty()->SetSpecular(0.2);
