@@ -9,7 +9,7 @@
 namespace bondsim::viewer {
 
 /// The simulated time and the real-time factor of a pipe session, as the status bar shows them:
-/// "t = 12.350 s  1.00x real time". The factor is simulated seconds per wall second over the
+/// "t = 12.350 s  1.00× real time". The factor is simulated seconds per wall second over the
 /// frames of the last second of wall time. No Qt, no clock of its own (the caller passes it).
 class TimeReadout {
  public:
@@ -24,7 +24,7 @@ class TimeReadout {
   std::optional<double> time() const;
   /// simulated s per wall s over the last second; nullopt before two frames
   std::optional<double> realTimeFactor() const;
-  /// "t = 12.350 s  1.00x real time" ("paused" instead of the factor while `paused`); empty
+  /// "t = 12.350 s  1.00× real time" ("paused" instead of the factor while `paused`); empty
   /// before the first frame; numbers with '.' whatever the locale
   std::string text(bool paused) const;
 
