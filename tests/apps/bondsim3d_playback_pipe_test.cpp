@@ -111,6 +111,30 @@ class PlaybackPipeTest : public QObject {
     window.pipe()->close();
   }
 
+  void closingTheDrivenDocumentEndsTheSession() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString error;
+    QVERIFY2(window.openFile(DATA "/pipe_scene/Robots/base.xml", &error), qPrintable(error));
+    const QString channel = QString("playclose-%1").arg(getpid());
+    QVERIFY2(window.pipe()->open(channel, &error), qPrintable(error));
+    window.playback()->pauseAction()->trigger();
+    auto sim = startSimulator(writeModel(), channel);
+    QVERIFY(sim->waitForStarted());
+    QTRY_VERIFY_WITH_TIMEOUT(window.pipe()->isConnected(), kDeadline);
+    QVERIFY(window.closeActive());
+    // at once, not at the next frame (none comes while paused)
+    QTRY_VERIFY_WITH_TIMEOUT(!window.pipe()->isConnected(), kDeadline);
+    QVERIFY2(window.pipe()->statusText().contains("the document the simulator drove was closed"),
+             qPrintable(window.pipe()->statusText()));
+    QTRY_VERIFY_WITH_TIMEOUT(sim->state() == QProcess::NotRunning, kDeadline);
+    const QByteArray said = sim->readAll();
+    QVERIFY2(said.contains("viewer"), said.constData());
+    QCOMPARE(window.pipe()->framesServed(), 0L);
+    window.pipe()->close();
+  }
+
   void aSpeedFactorPacesTheRun() {
     MainWindow window;
     window.show();

@@ -90,6 +90,10 @@ bool PipeController::open(const QString& name, QString* error) {
       frameRate_ = 0;
       driven_ = doc;
       model_ = hello.modelName;
+      disconnect(drivenGone_);
+      drivenGone_ = connect(doc, &QObject::destroyed, this, [this] {
+        if (link_ && connected_) link_->disconnect("the document the simulator drove was closed");
+      });
       gate_.restart();
       readout_.restart();
       emit readoutChanged(QString());

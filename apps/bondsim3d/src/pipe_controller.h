@@ -97,9 +97,10 @@ class PipeController : public QObject {
   bool connected_ = false;
   double lastTime_ = 0.0;  // s, simulated time of the session's last frame
   long sessionFrames_ = 0;
-  int frameRate_ = 0;               // frames per simulated second
-  QPointer<SceneDocument> driven_;  // the document the session bound to
-  std::string model_;               // the session's model name
+  int frameRate_ = 0;                   // frames per simulated second
+  QPointer<SceneDocument> driven_;      // the document the session bound to
+  std::string model_;                   // the session's model name
+  QMetaObject::Connection drivenGone_;  // ends the session when that document goes
   FrameGate gate_;
   TimeReadout readout_;
 };
