@@ -50,8 +50,7 @@ void MainWindow::createViewerControls(QMenu* scene, QMenu* view) {
 
 void MainWindow::changeEvent(QEvent* event) {
   QMainWindow::changeEvent(event);
-  if (event->type() != QEvent::PaletteChange &&
-      event->type() != QEvent::ApplicationPaletteChange) {
+  if (event->type() != QEvent::PaletteChange && event->type() != QEvent::ApplicationPaletteChange) {
     return;
   }
   highlighter_->setPalette(palette());
