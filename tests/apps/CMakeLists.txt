@@ -95,6 +95,16 @@ bondsim_add_qtest(bondsim3d_tree_edit_test
   LABELS e2e)
 target_compile_definitions(bondsim3d_tree_edit_test PRIVATE FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+bondsim_add_qtest(bondsim3d_live_edit_test
+  SOURCES bondsim3d_live_edit_test.cpp
+  LIBS bondsim3d_app
+  LABELS e2e)
+
+bondsim_add_gtest(bondsim3d_playback_test
+  SOURCES bondsim3d_playback_test.cpp
+  LIBS bondsim3d_app bondsim_test_support
+  LABELS unit)
+
 bondsim_add_gtest(bondsim3d_tree_commands_test
   SOURCES bondsim3d_tree_commands_test.cpp
   LIBS bondsim3d_app
@@ -117,6 +127,27 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
   DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
+
+# View > Save Screenshot; one shortcut scheme across the viewer and the modeller
+bondsim_add_qtest(bondsim3d_view_menu_test
+  SOURCES bondsim3d_view_menu_test.cpp
+  LIBS bondsim3d_app bondsim_modeller_app
+  LABELS e2e)
+
+# the viewer on a dark and a light palette; BONDSIM_DOC_IMAGES=DIR writes viewer_dark.png
+bondsim_add_qtest(bondsim3d_palette_test
+  SOURCES bondsim3d_palette_test.cpp
+  LIBS bondsim3d_app
+  LABELS e2e)
+
+bondsim_add_qtest(bondsim3d_playback_pipe_test
+  SOURCES bondsim3d_playback_pipe_test.cpp
+  LIBS bondsim3d_app
+  LABELS ipc e2e)
+target_compile_definitions(bondsim3d_playback_pipe_test PRIVATE
+  DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(bondsim3d_playback_pipe_test bondsim-cli)
 
 # the viewer's File > Start Video / End Video with a real simulator, checked with ffprobe
 bondsim_add_qtest(bondsim3d_video_record_test

@@ -20,6 +20,8 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), vtk_(new ui::VtkWidget(
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(vtk_);
   vtk_->renderer()->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  // a click into the view takes the keyboard from the tree (Home, Space, ... act on the view)
+  vtk_->setFocusPolicy(Qt::ClickFocus);
   trace_.setVisible(false);
 }
 
@@ -53,6 +55,26 @@ void SceneView::showScene(const LiveScene& scene) {
   if (traceProbe_ >= probes || traceProbe_ < 0) traceProbe_ = probes > 0 ? 0 : -1;
   trace_.clear();
   render::applyCameraView(vtk_->renderer(), render::CameraView::Iso);
+  vtk_->update();
+}
+
+void SceneView::replaceScene(const LiveScene& scene) {
+  if (!actors_) {
+    showScene(scene);
+    return;
+  }
+  // only the geometry that the edit changed is built again
+  auto fresh =
+      std::make_unique<render::SceneActors>(scene.instance(), scene.kinematics(), *actors_);
+  for (const render::SceneActor& a : actors_->actors()) vtk_->renderer()->RemoveActor(a.actor);
+  fresh->addTo(vtk_->renderer());
+  actors_ = std::move(fresh);
+  const int probes = static_cast<int>(scene.instance().probes.size());
+  if (traceProbe_ >= probes || traceProbe_ < 0) {
+    traceProbe_ = probes > 0 ? 0 : -1;
+    trace_.clear();
+  }
+  vtk_->renderer()->ResetCameraClippingRange();
   vtk_->update();
 }
 

@@ -1,10 +1,15 @@
 #include "tree_pane.h"
 
+#include "viewer_palette.h"
+
+#include <QEvent>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QSet>
 #include <QStyledItemDelegate>
 #include <QTimer>
+#include <QTreeWidgetItemIterator>
 
 #include "bondsim/scene/element.h"
 
@@ -62,6 +67,28 @@ TreePane::TreePane(QWidget* parent) : QTreeWidget(parent) {
   setContextMenuPolicy(Qt::ActionsContextMenu);
 }
 
+bool TreePane::event(QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    const bool move = key->key() == Qt::Key_Home || key->key() == Qt::Key_End ||
+                      key->key() == Qt::Key_PageUp || key->key() == Qt::Key_PageDown;
+    if (move && key->modifiers() == Qt::NoModifier) {
+      event->accept();
+      return true;
+    }
+  }
+  return QTreeWidget::event(event);
+}
+
+void TreePane::changeEvent(QEvent* event) {
+  QTreeWidget::changeEvent(event);
+  if (event->type() != QEvent::PaletteChange) return;
+  const QColor colour = viewerColours(palette()).attributeName;
+  for (QTreeWidgetItemIterator it(this); *it != nullptr; ++it) {
+    if ((*it)->data(0, kKindRole).toString() == "attribute") (*it)->setForeground(0, colour);
+  }
+}
+
 QTreeWidgetItem* TreePane::itemFor(const scene::Element& e, const ElementPath& path) {
   auto* item = new QTreeWidgetItem();
   const QString pathString = QString::fromStdString(pathText(path));
@@ -79,7 +106,7 @@ QTreeWidgetItem* TreePane::itemFor(const scene::Element& e, const ElementPath& p
     leaf->setData(0, kAttributeRole, static_cast<int>(i));
     leaf->setData(0, kValueRole, QString::fromStdString(a.value));
     leaf->setFlags(leaf->flags() | Qt::ItemIsEditable);
-    leaf->setForeground(0, QColor(0x8a, 0x3b, 0x12));
+    leaf->setForeground(0, viewerColours(palette()).attributeName);
   }
   for (size_t i = 0; i < e.children.size(); ++i) {
     ElementPath childPath = path;

@@ -41,10 +41,17 @@ class TreePane : public QTreeWidget {
   /// item role holding the raw attribute value (what the in-place editor shows)
   static constexpr int kValueRole = Qt::UserRole + 4;
 
- signals:
+ Q_SIGNALS:
   /// the user finished editing attribute `attribute` of `element` with text `value`
   void attributeEdited(const bondsim::viewer::ElementPath& element, int attribute,
                        const QString& value);
+
+ protected:
+  /// a new palette (theme) recolours the attribute rows
+  void changeEvent(QEvent* event) override;
+  /// keeps Home, End, Page Up and Page Down for moving in the tree while it has the keyboard
+  /// (elsewhere Home is View > Reset View)
+  bool event(QEvent* event) override;
 
  private:
   QTreeWidgetItem* itemFor(const scene::Element& e, const ElementPath& path);
