@@ -22,8 +22,9 @@ shot modeller_component_document.png models/examples/hierarchical_vector.bgm --o
 shot modeller_live_plot.png models/examples/rlc.bgm --build --run
 shot modeller_robotino_top_level.png models/robotino/robotino.bgm --build
 shot modeller_robotino_chassis.png models/robotino/robotino.bgm --open Chassis --build
-shot modeller_robotino_dynamics.png models/robotino/robotino.bgm --open Chassis.Dynamics
-shot modeller_robotino_wheel.png models/robotino/robotino.bgm --open Wheel1
+shot modeller_robotino_dynamics.png models/robotino/robotino.bgm --open Chassis.Dynamics --build
+shot modeller_robotino_wheel.png models/robotino/robotino.bgm --open Wheel1 --build
+shot modeller_causal_strokes.png models/examples/rlc.bgm --build
 shot modeller_robotino_path.png models/robotino/robotino.bgm --build --run \
   --plot-xy Xc:Yc,Xref:Yref --plot "outputs x-y" --size 1600x1000
 shot modeller_robotino_outputs.png models/robotino/robotino.bgm --build --run --plot outputs \

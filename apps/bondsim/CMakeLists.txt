@@ -6,6 +6,7 @@ add_library(bondsim_modeller_app STATIC
   src/component_factory.cpp
   src/component_item.cpp
   src/connection_item.cpp
+  src/causal_strokes.cpp
   src/diagram_colours.cpp
   src/diagram_export.cpp
   src/diagram_print.cpp

@@ -298,3 +298,10 @@ add_custom_target(tutorial-images
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
   COMMENT "Taking the screenshots of docs/tutorial.md into docs/images"
   USES_TERMINAL)
+
+# the causal strokes a Build draws on the bonds (the RLC circuit, derivative causality, word-model
+# ports, hidden by an edit)
+bondsim_add_qtest(bondsim_causal_strokes_test
+  SOURCES bondsim_causal_strokes_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)

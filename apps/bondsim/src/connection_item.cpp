@@ -42,11 +42,30 @@ void ConnectionItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
   painter->setPen(QPen(ink, 1.6));
   const QPointF end = points_.back(), before = points_[points_.size() - 2];
   drawArrowHead(painter, end, end - before, !ref_.signal, 12);
+  if (strokeEnd_ != 0 && !ref_.signal) {
+    // a short bar across the bond at the end that has the effort imposed on it
+    const QPointF at = strokeEnd_ < 0 ? points_.front() : points_.back();
+    const QPointF next = strokeEnd_ < 0 ? points_[1] : points_[points_.size() - 2];
+    const QPointF d = next - at;
+    const double length = std::hypot(d.x(), d.y());
+    if (length > 0) {
+      const QPointF across(-d.y() / length * 7.0, d.x() / length * 7.0);
+      const QPointF base = at + d / length * 1.5;
+      painter->setPen(QPen(derivative_ && !isSelected() ? colours.hot : ink, 2.0));
+      painter->drawLine(base - across, base + across);
+    }
+  }
   if (isSelected()) {
     painter->setBrush(colours.background);
     for (std::size_t i = 1; i + 1 < points_.size(); ++i)
       painter->drawRect(QRectF(points_[i] - QPointF(4, 4), QSizeF(8, 8)));
   }
+}
+
+void ConnectionItem::setCausalStroke(int end, bool derivative) {
+  strokeEnd_ = end;
+  derivative_ = derivative;
+  update();
 }
 
 int ConnectionItem::handleAt(QPointF p) const {

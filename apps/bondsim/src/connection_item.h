@@ -25,7 +25,12 @@ class ConnectionItem : public QGraphicsItem {
   QRectF boundingRect() const override;
   /// The line only, widened for picking.
   QPainterPath shape() const override;
-  /// Draws line, arrow and (when selected) corner handles.
+  /// Shows the causal stroke at the start (-1), the end (+1) or nowhere (0); `derivative`
+  /// draws it in the alert colour (a storage element in derivative causality).
+  void setCausalStroke(int end, bool derivative);
+  /// The causal stroke's end (-1, +1 or 0).
+  int causalStrokeEnd() const { return strokeEnd_; }
+  /// Draws line, arrow, causal stroke and (when selected) corner handles.
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
  protected:
@@ -46,6 +51,8 @@ class ConnectionItem : public QGraphicsItem {
   std::vector<QPointF> points_;
   RouteEdited onEdit_;
   int dragging_ = -1;
+  int strokeEnd_ = 0;
+  bool derivative_ = false;
 };
 
 }  // namespace bondsim::modeller

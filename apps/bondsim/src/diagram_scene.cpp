@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "causal_strokes.h"
 #include "component_item.h"
 #include "connection_item.h"
 #include "diagram_colours.h"
@@ -34,7 +35,14 @@ bondgraph::Point boundarySide(const QRectF& frame, const bondgraph::DocumentPort
 
 DiagramScene::DiagramScene(ModelDocument* doc, DocumentPath path, QObject* parent)
     : QGraphicsScene(parent), doc_(doc), path_(std::move(path)) {
+  // a Build's strokes hold for the model that was built: an edit hides them
+  connect(doc_, &ModelDocument::changed, this, [this] { causality_.clear(); });
   connect(doc_, &ModelDocument::changed, this, &DiagramScene::scheduleRebuild);
+  rebuild();
+}
+
+void DiagramScene::setCausality(std::vector<dae::PortCausality> causality) {
+  causality_ = std::move(causality);
   rebuild();
 }
 
@@ -88,6 +96,7 @@ void DiagramScene::rebuild() {
     if (auto reason = setRoute(*doc_, path_, ref, route))
       Q_EMIT statusMessage(QString::fromStdString(*reason));
   };
+  const std::vector<CausalStroke> strokes = causalStrokes(causality_, *d, path_);
   for (bool signal : {false, true}) {
     const auto& list = signal ? d->signals : d->bonds;
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -98,6 +107,8 @@ void DiagramScene::rebuild() {
       pts.push_back(*b);
       const ConnectionRef ref{signal, static_cast<int>(i)};
       auto* item = new ConnectionItem(ref, pts, onEdit);
+      if (!signal && i < strokes.size())
+        item->setCausalStroke(strokes[i].end, strokes[i].derivative);
       addItem(item);
       item->setSelected(std::find(keep.connections.begin(), keep.connections.end(), ref) !=
                         keep.connections.end());

@@ -3,6 +3,7 @@
 #include <QGraphicsScene>
 #include <optional>
 
+#include "bondsim/dae/compiled_model.h"
 #include "document_path.h"
 #include "model_edits.h"
 
@@ -29,6 +30,9 @@ class DiagramScene : public QGraphicsScene {
   void setPath(DocumentPath path);
   /// Redraws everything from the model now (selection is kept by name).
   void rebuild();
+  /// Shows the causal strokes of a Build of this model (ModelInfo::causality) until the model
+  /// changes; an empty list hides them.
+  void setCausality(std::vector<dae::PortCausality> causality);
   /// The selected components and connections.
   Selection selection() const;
   /// The selected component names, in selection order.
@@ -75,6 +79,7 @@ class DiagramScene : public QGraphicsScene {
 
   ModelDocument* doc_;
   DocumentPath path_;
+  std::vector<dae::PortCausality> causality_;  // of the last Build, until an edit
   double grid_ = 10.0;
   bool rebuildPending_ = false;
   std::optional<bondgraph::EndPoint> dragFrom_;

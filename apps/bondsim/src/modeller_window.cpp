@@ -87,6 +87,12 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   });
   connect(build_, &BuildPanel::errorActivated, this, &ModellerWindow::showError);
   connect(build_, &BuildPanel::finished, this, [this](bool ok) {
+    // the built model's tabs show its causal strokes until it is edited
+    for (int i = 0; ok && i < documents_->count(); ++i) {
+      auto* tab = static_cast<DocumentTab*>(documents_->widget(i));
+      if (tab->document() == build_->source())
+        tab->scene()->setCausality(build_->result().compiled->info().causality);
+    }
     statusBar()->showMessage(
         ok ? tr("Build: %1").arg(QString::fromStdString(build_->result().sizeReport))
            : tr("Build failed: %1")
