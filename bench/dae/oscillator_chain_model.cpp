@@ -69,7 +69,7 @@ bondgraph::Model oscillatorChainModel(int sections) {
     previous = "S" + s;
     previousPort = "out";
   }
-  m.outputs = {{"x0", "K0.q", 0}};
+  m.outputs = {{"x0", "K0.q", 0, ""}};
   return m;
 }
 

@@ -67,17 +67,17 @@ class VariablesBrowserTest : public QObject {
     QTreeWidgetItem* x1 = browser->itemNamed("x1");
     QVERIFY(x1 != nullptr);
     QCOMPARE(chain(x1), QStringList({"x1", "Spring", "A", "Osc"}));
-    QCOMPARE(x1->text(1), QString("(displacement)"));
+    QCOMPARE(x1->text(1), QString("m"));  // the file's <output units="m">
     QCOMPARE(x1->toolTip(0), QString("named output x1 = Osc.A.Spring.q"));
     QCOMPARE(chain(browser->itemNamed("v2")), QStringList({"v2", "Mass", "B", "Osc"}));
-    QCOMPARE(browser->itemNamed("v2")->text(1), QString("(flow)"));
+    QCOMPARE(browser->itemNamed("v2")->text(1), QString("m/s"));
     QTreeWidgetItem* channel = browser->itemNamed("Plot.v1");
     QVERIFY(channel != nullptr);
     QCOMPARE(chain(channel), QStringList({"v1", "Plot"}));
     QCOMPARE(x1->checkState(0), Qt::Checked);
     QCOMPARE(channel->checkState(0), Qt::Unchecked);
 
-    // every named output at first, displacements and flows on axes of their own
+    // every named output at first, metres and metres a second on axes of their own
     bondsim::ui::PlotWidget* plot = window.plotPanel()->plot("outputs");
     QVERIFY(plot != nullptr);
     QCOMPARE(seriesNames(plot), QStringList({"x1", "x2", "v1", "v2"}));
@@ -124,7 +124,8 @@ class VariablesBrowserTest : public QObject {
     QVERIFY(plot->data().series.empty());
   }
 
-  // an output naming a parameter takes its units; expressions sit at the top level
+  // an output with units keeps them, one naming a parameter takes its units; expressions sit at
+  // the top level
   void outputsArePlaced() {
     static const char* kModel = R"(<bondgraph version="1" name="m">
   <parameter name="L" value="2" units="m"/>
@@ -134,15 +135,20 @@ class VariablesBrowserTest : public QObject {
     <bond from="Se.p" to="R.p"/>
   </document>
   <output name="len" expression="L"/>
-  <output name="twice" expression="2*R.e"/>
+  <output name="twice" expression="2*R.e" units="V"/>
   <output name="i" expression="R.f"/>
+  <output name="u" expression="R.e" units="V"/>
 </bondgraph>)";
     ModelDocument doc(bondsim::bondgraph::readModelString(kModel, "placed.bgm"));
     const auto places = placeOutputs(doc);
-    QCOMPARE(places.size(), std::size_t(3));
+    QCOMPARE(places.size(), std::size_t(4));
     QCOMPARE(places[0].unit, std::string("m"));
     QVERIFY(places[0].component.empty());
     QVERIFY(places[1].component.empty() && places[1].variable.empty());
+    QCOMPARE(places[1].unit, std::string("V"));
+    QCOMPARE(places[3].unit, std::string("V"));  // the output's units before the quantity
+    QVERIFY(places[3].quantity.empty());
+    QVERIFY(places[2].unit.empty());
     QCOMPARE(places[2].component, std::vector<std::string>{"R"});
     QCOMPARE(places[2].variable, std::string("f"));
     QCOMPARE(places[2].quantity, std::string("flow"));

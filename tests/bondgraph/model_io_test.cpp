@@ -91,7 +91,7 @@ TEST(ModelIo, TheWrittenTextHasTheFixedLayout) {
   m.root.components.push_back(std::move(se));
   m.root.components.push_back(std::move(c));
   m.root.bonds.push_back({{"U", "p", -1}, {"C1", "p", -1}, {{0, 1e-7}}, 0});
-  m.outputs.push_back({"q", "C1.q", 0});
+  m.outputs.push_back({"q", "C1.q", 0, ""});
   EXPECT_EQ(
       writeModelString(m),
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

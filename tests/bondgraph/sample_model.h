@@ -158,7 +158,7 @@ inline Model sampleModel() {
                {{"Node", "o2", -1}, {"XY", "x", -1}, {}, 0},
                {{"Fn", "y2", -1}, {"XY", "y", -1}, {}, 0},
                {{"Body", "x", -1}, {"Pipe", "in", -1}, {}, 0}};
-  m.outputs = {{"xc", "Body.x", 0}, {"force", "C1.e*2 <= 3 ? 1 : 0", 0}};
+  m.outputs = {{"xc", "Body.x", 0, ""}, {"force", "C1.e*2 <= 3 ? 1 : 0", 0, ""}};
   return m;
 }
 

@@ -144,7 +144,7 @@ TEST(CompilerErrors, ParameterErrors) {
 
 TEST(CompilerErrors, UnknownNameInAnOutput) {
   bondgraph::Model rlc = seriesRlc(1, 1, 1, 1);
-  rlc.outputs.push_back({"bad", "Cap.q + Cap.z", 0});
+  rlc.outputs.push_back({"bad", "Cap.q + Cap.z", 0, ""});
   EXPECT_EQ(compileError(rlc), "output 'bad': unknown name 'Cap.z'");
 }
 

@@ -67,7 +67,7 @@ bondgraph::Model switchedInput() {
                                    {signalPort("x", bondgraph::PortKind::SignalIn)}));
   signal(d, at("Drive", "y"), at("Sum", "u"));
   signal(d, at("Sum", "y"), at("Plot", "x"));
-  m.outputs = {{"drive", "Drive.y", 0}, {"sum", "Sum.y", 0}};
+  m.outputs = {{"drive", "Drive.y", 0, ""}, {"sum", "Sum.y", 0, ""}};
   return m;
 }
 

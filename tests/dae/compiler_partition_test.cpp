@@ -55,7 +55,7 @@ bondgraph::Model freeRoller(double omega) {
       withPorts("Plot", ElementKind::XTPlot, {signalPort("turned", PortKind::SignalIn)}));
   signal(d, at("Roll", "w"), at("Spin", "u"));
   signal(d, at("Spin", "y"), at("Plot", "turned"));
-  m.outputs = {{"spin", "Roll.w", 0}, {"turned", "Spin.y", 0}};
+  m.outputs = {{"spin", "Roll.w", 0, ""}, {"turned", "Spin.y", 0, ""}};
   return m;
 }
 

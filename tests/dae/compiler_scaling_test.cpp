@@ -101,7 +101,7 @@ bondgraph::Model chain(int cells) {
     bond(d, at("S" + s, "damper"), at("B" + s, "p"));
     previous = at("S" + s, "out");
   }
-  model.outputs = {{"x0", "K0.q", 0}};
+  model.outputs = {{"x0", "K0.q", 0, ""}};
   return model;
 }
 

@@ -25,7 +25,7 @@ TEST(CompilerSignals, DifferentiatorOfASineIsACosine) {
       withPorts("Plot", ElementKind::XTPlot, {signalPort("v", PortKind::SignalIn)}));
   signal(d, at("Wave", "y"), at("Rate", "u"));
   signal(d, at("Rate", "y"), at("Plot", "v"));
-  m.outputs = {{"rate", "Rate.y", 0}};
+  m.outputs = {{"rate", "Rate.y", 0, ""}};
   // index reduction makes y = du/dt an ordinary algebraic unknown (no index-2 helper state)
   const SolverOptions options = tightOptions(2.0, 0.1);
   CompileOptions full;
@@ -135,7 +135,7 @@ TEST(CompilerSignals, SignalsPassThroughWordModelPorts) {
       withPorts("Plot", ElementKind::XTPlot, {signalPort("x", PortKind::SignalIn)}));
   signal(m.root, at("Ramp", "y"), at("Ctrl", "u"));
   signal(m.root, at("Ctrl", "y"), at("Plot", "x"));
-  m.outputs = {{"out", "Ctrl.y", 0}, {"in", "Ctrl.Amp.u", 0}};
+  m.outputs = {{"out", "Ctrl.y", 0, ""}, {"in", "Ctrl.Amp.u", 0, ""}};
   const Trace trace = runModel(m, tightOptions(2.0, 1.0));
   EXPECT_NEAR(trace.outputs.back()[0], 6.0, 1e-12);
   EXPECT_NEAR(trace.outputs.back()[1], 2.0, 1e-12);

@@ -96,7 +96,7 @@ Model seriesRlc(double V, double R, double L, double C) {
   bond(d, at("J", "r"), at("Res", "p"));
   bond(d, at("J", "i"), at("Ind", "p"));
   bond(d, at("J", "c"), at("Cap", "p"));
-  m.outputs = {{"q", "Cap.q", 0}, {"i", "J.f", 0}};
+  m.outputs = {{"q", "Cap.q", 0, ""}, {"i", "J.f", 0, ""}};
   return m;
 }
 
@@ -115,7 +115,7 @@ Model massSpringDamper(double mass, double k, double b, double x0) {
   bond(d, at("J", "mass"), at("Mass", "p"));
   bond(d, at("J", "spring"), at("Spring", "p"));
   bond(d, at("J", "damper"), at("Damper", "p"));
-  m.outputs = {{"x", "Spring.q", 0}, {"v", "Mass.f", 0}};
+  m.outputs = {{"x", "Spring.q", 0, ""}, {"v", "Mass.f", 0, ""}};
   return m;
 }
 
@@ -149,7 +149,7 @@ Model dcMotorGearLoad(double U, double R, double k, double Jm, double bm, double
   bond(d, at("Gear", "2"), at("Jl", "in"));
   bond(d, at("Jl", "inertia"), at("Load", "p"));
   bond(d, at("Jl", "friction"), at("Drag", "p"));
-  m.outputs = {{"wm", "Jm.f", 0}, {"wl", "Load.f", 0}};
+  m.outputs = {{"wm", "Jm.f", 0, ""}, {"wl", "Load.f", 0, ""}};
   return m;
 }
 
@@ -193,7 +193,7 @@ Model vectorRc(const std::string& cOverride) {
   d.components.push_back(std::move(pair));
   bond(d, at("U0", "p"), at("Pair", "P", 0));
   bond(d, at("U1", "p"), at("Pair", "P", 1));
-  m.outputs = {{"q0", "Pair.Cells.C0.q", 0}, {"q1", "Pair.Cells.C1.q", 0}, {"f1", "Pair.P.1.f", 0}};
+  m.outputs = {{"q0", "Pair.Cells.C0.q", 0, ""}, {"q1", "Pair.Cells.C1.q", 0, ""}, {"f1", "Pair.P.1.f", 0, ""}};
   return m;
 }
 
@@ -224,7 +224,7 @@ Model rotatingSawtooth(double omega, double theta0) {
   signal(d, at("Split", "a"), at("Area", "u"));
   signal(d, at("Split", "b"), at("Plot", "s"));
   signal(d, at("Area", "y"), at("Plot", "area"));
-  m.outputs = {{"s", "Switch.s", 0}, {"area", "Area.y", 0}, {"theta", "Angle.y", 0}};
+  m.outputs = {{"s", "Switch.s", 0, ""}, {"area", "Area.y", 0, ""}, {"theta", "Angle.y", 0, ""}};
   return m;
 }
 

@@ -51,6 +51,7 @@ std::vector<OutputPlace> placeOutputs(const ModelDocument& doc) {
   for (const bondgraph::Output& o : doc.model().outputs) {
     OutputPlace place{o.name, {}, {}, {}, {}};
     if (!isPlainName(o.expression)) {
+      place.unit = o.units;
       out.push_back(std::move(place));
       continue;
     }
@@ -70,6 +71,8 @@ std::vector<OutputPlace> placeOutputs(const ModelDocument& doc) {
           place.component.empty() ? nullptr : doc.component(place.component);
       place.unit = parameterUnits(doc.document(place.component), owner, names.back());
     }
+    // the output's own units come first
+    if (!o.units.empty()) place.unit = o.units;
     // a bond variable of a component (a port's or the element's own e, f, p, q)
     if (place.unit.empty() && !place.component.empty()) place.quantity = quantityOf(names.back());
     out.push_back(std::move(place));

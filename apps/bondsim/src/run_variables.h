@@ -14,13 +14,14 @@ struct OutputPlace {
   std::string name;                    ///< the output's name, e.g. "omega1"
   std::vector<std::string> component;  ///< component path it measures, e.g. {"Wheel1"}
   std::string variable;                ///< what inside it, e.g. "Axle.f" ("" = an expression)
-  std::string unit;                    ///< units of a parameter it names ("" = not known)
-  std::string quantity;                ///< effort, flow, momentum or displacement, or ""
+  std::string unit;      ///< the output's units, else a named parameter's ("" = not known)
+  std::string quantity;  ///< effort, flow, momentum or displacement, or ""
 };
 
 /// The places of the model's named outputs: a plain hierarchical name is split into the
 /// components it walks down (word models, inline or from the library) and the rest; an output
-/// that names a parameter takes its units, and a bond variable (.e, .f, .p, .q) its quantity.
+/// with `units` keeps them, one that names a parameter takes its units, and a bond variable
+/// (.e, .f, .p, .q) its quantity.
 /// Any other expression sits at the top level.
 std::vector<OutputPlace> placeOutputs(const ModelDocument& doc);
 

@@ -41,10 +41,10 @@ void readRun(const XmlSource& source, pugi::xml_node node, RunSettings& run) {
 }
 
 Output readOutput(const XmlSource& source, pugi::xml_node node) {
-  source.allowOnly(node, {"name", "expression"});
+  source.allowOnly(node, {"name", "expression", "units"});
   source.children(node, {});
   Output output{source.required(node, "name"), source.required(node, "expression"),
-                source.line(node)};
+                source.line(node), source.optional(node, "units").value_or("")};
   if (!isIdentifier(output.name)) {
     source.fail(node, "output name '" + output.name + "' is not an identifier");
   }

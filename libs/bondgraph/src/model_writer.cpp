@@ -126,6 +126,7 @@ std::string writeModelString(const Model& model) {
     w.start("output");
     w.attribute("name", o.name);
     w.attribute("expression", o.expression);
+    if (!o.units.empty()) w.attribute("units", o.units);
     w.end();
   }
   w.end();

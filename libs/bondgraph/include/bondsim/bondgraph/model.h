@@ -129,8 +129,9 @@ struct Output {
   std::string name;        ///< column name, e.g. "Xc"
   std::string expression;  ///< what it measures
   int line = 0;            ///< source line
+  std::string units;       ///< free units text as written, e.g. "m" or "rad/s"; "" unknown
   friend bool operator==(const Output& a, const Output& b) {
-    return a.name == b.name && a.expression == b.expression;
+    return a.name == b.name && a.expression == b.expression && a.units == b.units;
   }
 };
 
