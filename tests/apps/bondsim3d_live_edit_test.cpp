@@ -20,6 +20,7 @@
 #include "main_window.h"
 #include "scene_view.h"
 #include "tree_editor.h"
+#include "viewer_gui_helpers.h"
 
 using namespace bondsim::viewer;
 
@@ -56,11 +57,8 @@ class LiveEditTest : public QObject {
  private slots:
   void anEditShowsAtOnceAndKeepsJointsTraceAndCamera() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
-             qPrintable(error));
+    const QString opened = bondsim::viewer::test::showNestedArm(w);
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     SceneView* view = w.activeView();
     // the user moves a joint, turns the camera and collects a trace
     w.jointsDock()->spinBox(0)->setValue(90.0);
@@ -105,6 +103,7 @@ class LiveEditTest : public QObject {
     QCOMPARE(cameraPosition(view), camera);
 
     // F5 still resets: joints from the file, the camera fitted again
+    QString error;
     QVERIFY2(w.createScene(&error), qPrintable(error));
     QCOMPARE(w.jointsDock()->spinBox(0)->value(), 0.0);
     QVERIFY(cameraPosition(view) != camera);

@@ -29,6 +29,7 @@
 #include "scene_view.h"
 #include "tree_editor.h"
 #include "tree_pane.h"
+#include "viewer_gui_helpers.h"
 
 using namespace bondsim::viewer;
 
@@ -317,11 +318,8 @@ class TreeEditTest : public QObject {
 
   void jointsDriveTransformsOnlyAndProbesFollow() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
-             qPrintable(error));
+    const QString opened = bondsim::viewer::test::showNestedArm(w);
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     SceneView* view = w.activeView();
     QCOMPARE(view->actorCount(), 4);
     const int builds = view->actors()->geometryBuilds();
@@ -358,11 +356,8 @@ class TreeEditTest : public QObject {
     QCOMPARE(joinTurns(6, 223.5), 2383.5);
 
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
-             qPrintable(error));
+    const QString opened = bondsim::viewer::test::showNestedArm(w);
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     JointsDock* dock = w.jointsDock();
     QVERIFY(dock->turnsLabel(0) != nullptr);  // Turn is a rotation
     QVERIFY(dock->turnsLabel(2) == nullptr);  // Reach is a translation

@@ -18,6 +18,7 @@
 #include "playback_menu.h"
 #include "scene_view.h"
 #include "tree_pane.h"
+#include "viewer_gui_helpers.h"
 
 using namespace bondsim::viewer;
 
@@ -70,11 +71,8 @@ class ViewMenuTest : public QObject {
  private Q_SLOTS:
   void saveScreenshotWritesTheViewAsPng() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
-             qPrintable(error));
+    const QString opened = bondsim::viewer::test::showNestedArm(w);
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const QString file = dir.filePath("shot.png");
@@ -91,6 +89,7 @@ class ViewMenuTest : public QObject {
     QVERIFY(!QDir(dir.path()).entryList(QDir::Files).filter(".tmp").size());
 
     // a folder cannot be written over; the message names it
+    QString error;
     QVERIFY(!w.saveScreenshot(dir.path(), &error));
     QVERIFY2(error.contains(dir.path()), qPrintable(error));
     QVERIFY2(error.contains("directory"), qPrintable(error));
@@ -104,11 +103,8 @@ class ViewMenuTest : public QObject {
   // the tree keeps its own Home; the playback keys work once the 3D view is clicked
   void keysReachThePlaybackFromTheView() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.openFile(BONDSIM_SOURCE_DIR "/tests/render/data/Robots/NestedArm.xml", &error),
-             qPrintable(error));
+    const QString opened = bondsim::viewer::test::showNestedArm(w);
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     QApplication::setActiveWindow(&w);
     w.treePane()->setFocus();
     QTRY_VERIFY(w.treePane()->hasFocus());
