@@ -137,6 +137,23 @@ class ModellerRunTest : public QObject {
     QCOMPARE(window.buildPanel()->item(1)->toolTip(), QString("Differentiated: Load: flow of p"));
   }
 
+  // a model whose resistors no source or storage orders: the Build report lists the loop
+  void buildReportListsAlgebraicLoops() {
+    ModellerWindow window;
+    window.show();
+    QVERIFY(
+        window.openFile(BONDSIM_SOURCE_DIR "/models/examples/algebraic_loop/rl_parallel_load.bgm"));
+    QVERIFY(window.build());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildPanel()->isBuilding(), 60000);
+    QVERIFY(window.buildPanel()->result().compiled != nullptr);
+    QCOMPARE(window.buildPanel()->count(), 2);
+    QCOMPARE(window.buildPanel()->item(1)->text(),
+             QString("Algebraic loop of 5 unknowns, solved together: J0, LoadA, LoadB"));
+    QVERIFY2(window.buildPanel()->item(1)->toolTip().startsWith("Unknowns: "),
+             qPrintable(window.buildPanel()->item(1)->toolTip()));
+    QVERIFY(window.buildPanel()->item(1)->toolTip().contains("LoadA."));
+  }
+
   // clicking a Build error opens the document and selects the component and its port
   void clickingBuildErrorSelectsComponent() {
     ModellerWindow window;

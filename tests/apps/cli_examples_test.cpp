@@ -149,6 +149,32 @@ TEST(CliExamples, InfoReportsTheIndexAndTheDifferentiatedEquations) {
       << rlc.output;
 }
 
+TEST(CliExamples, InfoListsTheAlgebraicLoopAndTheRunSolvesIt) {
+  const std::string model = kModels + "algebraic_loop/rl_parallel_load.bgm";
+  const auto r = runProcess(BONDSIM_CLI, {"info", model});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  // the coil imposes the current; the two parallel loads are solved together
+  EXPECT_NE(r.output.find("algebraic loops: 1: 5 unknowns (J0, LoadA, LoadB)\n"), std::string::npos)
+      << r.output;
+  const auto j = runProcess(BONDSIM_CLI, {"info", model, "--json"});
+  EXPECT_NE(j.output.find("\"algebraic_loops\": [\n    {\"components\": [\"J0\", \"LoadA\", "
+                          "\"LoadB\"], \"unknowns\": ["),
+            std::string::npos)
+      << j.output;
+  const auto rlc = runProcess(BONDSIM_CLI, {"info", kModels + "rlc.bgm"});
+  EXPECT_NE(rlc.output.find("algebraic loops: none\n"), std::string::npos) << rlc.output;
+  // i = U0/Req (1 - exp(-t Req/L)), Req = R1 + R2 R3/(R2 + R3) = 4 Ohm; LoadA takes 2/3 of i
+  const std::string csv = std::string(BONDSIM_BINARY_DIR) + "/cli_rl_parallel_load.csv";
+  const auto run = runProcess(BONDSIM_CLI, {"run", model, "--out", csv, "--quiet"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const Table t = readCsvTable(csv);
+  const double U0 = 12, L = 0.02, Req = 2 + 3.0 * 6.0 / 9.0, range = U0 / Req;
+  const auto i = [&](double x) { return U0 / Req * (1 - std::exp(-x * Req / L)); };
+  EXPECT_LT(maxError(t, "i", i), 10 * 1e-8 * range);
+  EXPECT_LT(maxError(t, "iA", [&](double x) { return i(x) * 6.0 / 9.0; }), 10 * 1e-8 * range);
+  EXPECT_LT(maxError(t, "u", [&](double x) { return i(x) * 2.0; }), 10 * 1e-8 * range * 2.0);
+}
+
 TEST(CliExamples, InfoCountsTheIntegratorsOfTimeAlone) {
   // the Robotino's reference heading integrates a function of t: apart from IDA
   const auto r = runProcess(

@@ -32,6 +32,7 @@ bondsim_add_gtest(dae_compiler_tests
     compiler_tolerance_test.cpp
     compiler_time_signal_test.cpp
     index_reduction_test.cpp
+    algebraic_loops_test.cpp
     compiler_scaling_test.cpp
   LIBS bondsim::dae bondsim::expr bondsim::bondgraph
   LABELS unit)

@@ -146,6 +146,13 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   EXPECT_EQ(info.sizeReport, "18 differential + 102 algebraic equations");
   EXPECT_EQ(info.flatSizeReport, "46 differential + 583 algebraic equations");
   EXPECT_EQ(info.timeSignals, 1u);
+  // each planar rotation's four modulated transformers couple its two axes: two loops apiece
+  ASSERT_EQ(info.algebraicLoops.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const std::string prefix = "Chassis.Dynamics.Transform" + std::to_string(k / 2 + 1) + ".";
+    EXPECT_EQ(info.algebraicLoops[k].unknowns.size(), 10u);
+    for (const auto& c : info.algebraicLoops[k].components) EXPECT_EQ(c.rfind(prefix, 0), 0u) << c;
+  }
   EXPECT_EQ(info.structuralIndex, 2u);
   EXPECT_EQ(info.differentiatedEquations.size(), 24u);
   EXPECT_EQ(info.dummyDerivatives,

@@ -67,7 +67,13 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "  \"differentiated_equations\": " << jsonList(info.differentiatedEquations) << ",\n"
       << "  \"dummy_derivatives\": " << jsonList(info.dummyDerivatives) << ",\n"
       << "  \"derivative_causality\": " << jsonList(info.derivativeCausality) << ",\n"
-      << "  \"states\": [";
+      << "  \"algebraic_loops\": [";
+  for (size_t i = 0; i < info.algebraicLoops.size(); ++i) {
+    const auto& loop = info.algebraicLoops[i];
+    out << (i ? "," : "") << "\n    {\"components\": " << jsonList(loop.components)
+        << ", \"unknowns\": " << jsonList(loop.unknowns) << "}";
+  }
+  out << (info.algebraicLoops.empty() ? "],\n" : "\n  ],\n") << "  \"states\": [";
   for (size_t i = 0; i < info.states.size(); ++i) {
     const auto& s = info.states[i];
     out << (i ? "," : "") << "\n    {\"name\": " << jsonString(s.name)
@@ -98,6 +104,21 @@ void printJson(const std::string& name, const dae::ModelInfo& info, std::ostream
         << "}";
   }
   out << "\n  ]\n}\n";
+}
+
+// "none" or "2: 3 unknowns (R1, R2, J0); ..."
+std::string loopReport(const dae::ModelInfo& info) {
+  if (info.algebraicLoops.empty()) return "none";
+  std::string text = std::to_string(info.algebraicLoops.size()) + ":";
+  for (std::size_t i = 0; i < info.algebraicLoops.size(); ++i) {
+    const auto& loop = info.algebraicLoops[i];
+    text += (i ? "; " : " ") + std::to_string(loop.unknowns.size()) + " unknowns (";
+    for (std::size_t k = 0; k < loop.components.size(); ++k) {
+      text += (k ? ", " : "") + loop.components[k];
+    }
+    text += ")";
+  }
+  return text;
 }
 
 // "1" or "2 before reduction; differentiated: ...; dummy derivatives: der(x) (component)"
@@ -135,6 +156,7 @@ void printText(const std::string& name, const dae::ModelInfo& info, std::ostream
       << "time alone: " << info.timeSignals
       << " integrators whose input reads only t, integrated apart (Gauss-Kronrod)\n"
       << "index: " << indexReport(info) << "\n"
+      << "algebraic loops: " << loopReport(info) << "\n"
       << "states (" << info.states.size() << "):\n";
   for (const auto& s : info.states) {
     out << "  " << s.name << " = " << formatCsvNumber(s.initialValue) << "\n";

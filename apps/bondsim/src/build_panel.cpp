@@ -45,6 +45,16 @@ bool BuildPanel::start(const bondgraph::Model& model, QObject* source) {
         item->setToolTip(tr("Differentiated: %1").arg(rows.join(QStringLiteral("; "))));
         addItem(item);
       }
+      for (const dae::AlgebraicLoop& loop : info.algebraicLoops) {
+        QStringList components, unknowns;
+        for (const auto& c : loop.components) components << QString::fromStdString(c);
+        for (const auto& u : loop.unknowns) unknowns << QString::fromStdString(u);
+        auto* item = new QListWidgetItem(tr("Algebraic loop of %1 unknowns, solved together: %2")
+                                             .arg(loop.unknowns.size())
+                                             .arg(components.join(QStringLiteral(", "))));
+        item->setToolTip(tr("Unknowns: %1").arg(unknowns.join(QStringLiteral(", "))));
+        addItem(item);
+      }
     } else {
       for (const auto& e : result_.errors) {
         auto* item = new QListWidgetItem(QString::fromStdString(e.text));

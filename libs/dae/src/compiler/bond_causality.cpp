@@ -2,6 +2,7 @@
 
 #include <bondsim/expr/substitute.h>
 
+#include <algorithm>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -39,9 +40,10 @@ CausalStructure captureCausalStructure(const FlatSystem& sys) {
 
 namespace {
 
-// per unknown, the component whose equation computes it in the causal matching ("" where none)
-std::vector<std::string> computedBy(const CausalStructure& s,
-                                    const std::vector<std::string>& derivativeStates) {
+// the rows of the causal matching: a state is known and its derivative solved for; in
+// derivative causality the reverse
+std::vector<std::vector<std::size_t>> causalRows(const CausalStructure& s,
+                                                 const std::vector<std::string>& derivativeStates) {
   const std::unordered_set<std::string> dependent(derivativeStates.begin(), derivativeStates.end());
   std::vector<std::vector<std::size_t>> rows;
   for (const auto& encoded : s.rows) {
@@ -49,14 +51,20 @@ std::vector<std::string> computedBy(const CausalStructure& s,
     for (std::size_t c : encoded) {
       const std::size_t j = c / 2;
       const bool derivative = c % 2 == 1;
-      // a state is known and its derivative solved for; in derivative causality the reverse
       const bool unknown =
           !s.differential[j] || (dependent.count(s.names[j]) ? !derivative : derivative);
       if (unknown) row.push_back(j);
     }
     rows.push_back(std::move(row));
   }
-  const std::vector<long> matched = maximumMatching(rows, s.names.size());
+  return rows;
+}
+
+// per unknown, the component whose equation computes it in the causal matching ("" where none)
+std::vector<std::string> computedBy(const CausalStructure& s,
+                                    const std::vector<std::string>& derivativeStates) {
+  const std::vector<long> matched =
+      maximumMatching(causalRows(s, derivativeStates), s.names.size());
   std::vector<std::string> by(s.names.size());
   for (std::size_t e = 0; e < matched.size(); ++e) {
     if (matched[e] >= 0) by[static_cast<std::size_t>(matched[e])] = s.components[e];
@@ -90,6 +98,94 @@ std::vector<PortCausality> assignCausality(const CausalStructure& structure,
     }
   }
   return out;
+}
+
+std::vector<AlgebraicLoop> findAlgebraicLoops(const CausalStructure& structure,
+                                              const std::vector<std::string>& derivativeStates) {
+  const std::vector<std::vector<std::size_t>> rows = causalRows(structure, derivativeStates);
+  const std::size_t n = structure.names.size();
+  const std::vector<long> matched = maximumMatching(rows, n);
+  std::vector<long> equationOf(n, -1);
+  for (std::size_t e = 0; e < matched.size(); ++e) {
+    if (matched[e] >= 0) equationOf[static_cast<std::size_t>(matched[e])] = static_cast<long>(e);
+  }
+  // Tarjan's strongly connected components, iterative: unknown u -> the other unknowns of the
+  // equation that computes u
+  std::vector<long> index(n, -1), low(n, 0);
+  std::vector<bool> onStack(n, false);
+  std::vector<std::size_t> stack;
+  std::vector<std::vector<std::size_t>> blocks;
+  long counter = 0;
+  struct Frame {
+    std::size_t u;
+    std::size_t next = 0;
+  };
+  const auto successors = [&](std::size_t u) -> const std::vector<std::size_t>& {
+    static const std::vector<std::size_t> none;
+    return equationOf[u] < 0 ? none : rows[static_cast<std::size_t>(equationOf[u])];
+  };
+  for (std::size_t root = 0; root < n; ++root) {
+    if (index[root] >= 0 || equationOf[root] < 0) continue;
+    std::vector<Frame> frames{{root}};
+    index[root] = low[root] = counter++;
+    stack.push_back(root);
+    onStack[root] = true;
+    while (!frames.empty()) {
+      Frame& f = frames.back();
+      const std::vector<std::size_t>& next = successors(f.u);
+      if (f.next < next.size()) {
+        const std::size_t v = next[f.next++];
+        if (v == f.u || equationOf[v] < 0) continue;
+        if (index[v] < 0) {
+          index[v] = low[v] = counter++;
+          stack.push_back(v);
+          onStack[v] = true;
+          frames.push_back({v});
+        } else if (onStack[v]) {
+          low[f.u] = std::min(low[f.u], index[v]);
+        }
+        continue;
+      }
+      const std::size_t u = f.u;
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().u] = std::min(low[frames.back().u], low[u]);
+      if (low[u] != index[u]) continue;
+      std::vector<std::size_t> block;
+      std::size_t w = 0;
+      do {
+        w = stack.back();
+        stack.pop_back();
+        onStack[w] = false;
+        block.push_back(w);
+      } while (w != u);
+      if (block.size() >= 2) blocks.push_back(std::move(block));
+    }
+  }
+  std::vector<AlgebraicLoop> loops;
+  std::vector<std::size_t> first;  // the block's first equation, for a stable order
+  for (auto& block : blocks) {
+    std::sort(block.begin(), block.end(),
+              [&](std::size_t a, std::size_t b) { return equationOf[a] < equationOf[b]; });
+    AlgebraicLoop loop;
+    for (const std::size_t u : block) {
+      loop.unknowns.push_back(structure.names[u]);
+      const std::string& c = structure.components[static_cast<std::size_t>(equationOf[u])];
+      if (std::find(loop.components.begin(), loop.components.end(), c) == loop.components.end())
+        loop.components.push_back(c);
+    }
+    first.push_back(static_cast<std::size_t>(equationOf[block.front()]));
+    loops.push_back(std::move(loop));
+  }
+  std::vector<std::size_t> order(loops.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (loops[a].unknowns.size() != loops[b].unknowns.size())
+      return loops[a].unknowns.size() > loops[b].unknowns.size();
+    return first[a] < first[b];
+  });
+  std::vector<AlgebraicLoop> sorted;
+  for (const std::size_t k : order) sorted.push_back(std::move(loops[k]));
+  return sorted;
 }
 
 }  // namespace bondsim::dae::compiler

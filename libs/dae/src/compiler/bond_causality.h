@@ -34,4 +34,10 @@ std::vector<PortCausality> assignCausality(const CausalStructure& structure,
                                            const std::vector<std::string>& derivativeStates,
                                            const std::vector<std::string>& derivativeComponents);
 
+/// The algebraic loops of the same causal matching: the strongly connected blocks of two or more
+/// unknowns of the graph in which each matched unknown depends on the other unknowns of its
+/// equation, largest first (ties in the order of their first equation).
+std::vector<AlgebraicLoop> findAlgebraicLoops(const CausalStructure& structure,
+                                              const std::vector<std::string>& derivativeStates);
+
 }  // namespace bondsim::dae::compiler

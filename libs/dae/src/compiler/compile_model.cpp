@@ -411,6 +411,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.parameters = sys.parameters;
   info.causality = compiler::assignCausality(causalStructure, sys.bonds, indexReduction.dummyStates,
                                              indexReduction.dummyComponents);
+  info.algebraicLoops = compiler::findAlgebraicLoops(causalStructure, indexReduction.dummyStates);
   log.mark("assign causality");
   info.passes = log.passes();
   return CompiledModel(std::move(data));

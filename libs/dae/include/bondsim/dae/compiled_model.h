@@ -49,6 +49,14 @@ struct PortCausality {
   bool derivative = false;  ///< the component is a storage element in derivative causality
 };
 
+/// An algebraic loop: unknowns that the causal assignment cannot compute one after another, so
+/// that their equations are solved together (a strongly connected block of the equations with
+/// every state known), e.g. resistors whose causality no source or storage decides.
+struct AlgebraicLoop {
+  std::vector<std::string> components;  ///< the components whose equations form it, in order
+  std::vector<std::string> unknowns;    ///< the unknowns solved together
+};
+
 /// Counts and lists for `bondsim-cli info`.
 struct ModelInfo {
   std::size_t differentialEquations = 0;       ///< n: states seen by IDA
@@ -70,12 +78,13 @@ struct ModelInfo {
   std::string sizeReport;                            ///< "n differential + m algebraic equations"
   std::string flatSizeReport;                        ///< the same before elimination
   std::vector<StateInfo> states;                     ///< the differential states
-  std::vector<StateInfo> startGuesses;     ///< algebraic unknowns of IDA with a *_start guess
-  std::vector<std::string> channels;       ///< display / ipc channel names, CSV order
-  std::vector<std::string> outputs;        ///< named outputs, CSV order
-  std::vector<ParameterValue> parameters;  ///< every parameter with its final value
-  std::vector<PassTiming> passes;          ///< the compiler's passes, in order
-  std::vector<PortCausality> causality;    ///< both ends (and word-model ports) of every bond
+  std::vector<StateInfo> startGuesses;        ///< algebraic unknowns of IDA with a *_start guess
+  std::vector<std::string> channels;          ///< display / ipc channel names, CSV order
+  std::vector<std::string> outputs;           ///< named outputs, CSV order
+  std::vector<ParameterValue> parameters;     ///< every parameter with its final value
+  std::vector<PassTiming> passes;             ///< the compiler's passes, in order
+  std::vector<PortCausality> causality;       ///< both ends (and word-model ports) of every bond
+  std::vector<AlgebraicLoop> algebraicLoops;  ///< on the system as flattened, largest first
 };
 
 /// The flat, read-only, index-addressed DAE compiled from a bond-graph model: unknowns
