@@ -5,6 +5,7 @@ bondsim_add_library(dae
     src/dae_system.cpp
     src/solver_options.cpp
     src/solver_error.cpp
+    src/energy_balance.cpp
     src/number_format.cpp
     src/ida_failure_report.cpp
     src/ida_diagnostics.cpp
@@ -25,6 +26,7 @@ bondsim_add_library(dae
     src/compiler/element_equations.cpp
     src/compiler/hierarchy_walk.cpp
     src/compiler/flattener.cpp
+    src/compiler/energy_account.cpp
     src/compiler/event_lowering.cpp
     src/compiler/event_modes.cpp
     src/compiler/bipartite_matching.cpp

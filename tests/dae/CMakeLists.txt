@@ -37,3 +37,9 @@ bondsim_add_gtest(dae_compiler_tests
   LABELS unit)
 # the scaling test drives the output partition, a detail of the compiler, directly
 target_include_directories(dae_compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/dae/src)
+
+# energy accounting on every model under models/, a non-conservative TF, closed forms
+bondsim_add_gtest(dae_energy_tests
+  SOURCES energy_run.cpp energy_balance_test.cpp
+  LIBS bondsim::dae bondsim::bondgraph
+  LABELS unit)

@@ -5,6 +5,7 @@
 
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/coupling/viewer_coupling.h"
+#include "bondsim/dae/energy_balance.h"
 #include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/dae/solver_error.h"
@@ -48,6 +49,7 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     compile.eliminateTrivialEquations = options.eliminate;
     compile.reduceIndex = options.reduceIndex;
     compile.parameterOverrides = options.overrides;
+    compile.energy = options.energy;
     const dae::CompiledModel compiled = compileLoaded(loaded, compile);
     dae::SolverOptions solver = solverOptions(loaded.model, options);
     solver.validate();
@@ -83,6 +85,15 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     std::vector<std::string> header{"time"};
     for (const auto& c : compiled.channelNames()) header.push_back(c);
     for (const auto& o : compiled.outputNames()) header.push_back(o);
+    // --energy: every energy column but the per-bond integrals, after the outputs
+    const std::vector<dae::EnergyColumn> energy = compiled.info().energy;
+    std::vector<std::size_t> energyColumns;
+    for (std::size_t i = 0; i < energy.size(); ++i) {
+      if (energy[i].role == dae::EnergyRole::BondFlow) continue;
+      energyColumns.push_back(i);
+      header.push_back(energy[i].name);
+    }
+    std::vector<double> lastEnergy;
     // refuse an output path that cannot be replaced before the run, not after it
     if (!options.plot.empty()) (void)files::resolveOutputPath(options.plot);
     if (!options.csv.empty()) csv = std::make_unique<CsvWriter>(options.csv, header);
@@ -100,6 +111,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           row.assign(1, r.time);
           row.insert(row.end(), r.channels.begin(), r.channels.end());
           row.insert(row.end(), r.outputs.begin(), r.outputs.end());
+          for (const std::size_t i : energyColumns) row.push_back(r.energy[i]);
+          lastEnergy = r.energy;
           if (csv) csv->addRow(row);
           if (!options.plot.empty()) plot.add(r);
           // progress once a second, for runs that last
@@ -136,6 +149,10 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
                   ? std::to_string(st.quadratureEvaluations) + " quadrature evaluations, "
                   : std::string())
           << "wall time " << formatCsvNumber(st.wallTimeSeconds) << " s\n";
+    }
+    if (options.energy && !options.quiet && lastEnergy.size() == energy.size()) {
+      err << "bondsim-cli: " << dae::describeBalance(dae::energyBalance(energy, lastEnergy))
+          << "\n";
     }
     (void)out;
     if (lostViewer && options.onViewerLost == "stop") {

@@ -87,6 +87,8 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       out.denseJacobian = mode == "dq-dense";
     } else if (run && a == "--suppress-alg") {
       out.suppressAlgebraic = true;
+    } else if (run && a == "--energy") {
+      out.energy = true;
     } else if (run && a == "--event-rows") {
       out.eventRows = true;
     } else if (run && a == "--allow-nonfinite") {

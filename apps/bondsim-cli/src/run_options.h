@@ -23,20 +23,21 @@ struct RunOptions {
   bool allowNonfinite = false;              ///< --allow-nonfinite: run on through NaN and inf
   bool eliminate = true;                    ///< --no-eliminate turns trivial-equation removal off
   bool reduceIndex = true;                  ///< --no-index-reduction leaves an index-2 DAE as it is
-  std::string csv;                          ///< --out FILE
-  std::string plot;                         ///< --plot FILE
-  std::vector<std::string> plotXY;          ///< --plot-xy X:Y[,X:Y...] pairs for --plot
-  std::string plotSize = "1000x600";        ///< --plot-size WxH
-  bool json = false;                        ///< --json (info)
-  bool timings = false;                     ///< --timings (info): time and work of each pass
-  bool quiet = false;                       ///< --quiet: no progress or statistics
-  bool connect = false;                     ///< --connect [NAME]: drive a bondsim3d viewer
-  std::string channel;                      ///< the channel NAME ("" = the default)
-  double fps = 20.0;                        ///< --fps: frames per simulated second
-  std::string pace = "realtime";            ///< --pace realtime|fast
-  std::string onViewerLost = "stop";        ///< --on-viewer-lost stop|continue
-  double connectTimeout = 10.0;             ///< --connect-timeout: wait for a viewer this long [s]
-  double viewerTimeout = 0.75;  ///< --viewer-timeout: a frame unanswered this long = lost [s]
+  bool energy = false;  ///< --energy: energy columns in the CSV and the balance on stderr
+  std::string csv;      ///< --out FILE
+  std::string plot;     ///< --plot FILE
+  std::vector<std::string> plotXY;    ///< --plot-xy X:Y[,X:Y...] pairs for --plot
+  std::string plotSize = "1000x600";  ///< --plot-size WxH
+  bool json = false;                  ///< --json (info)
+  bool timings = false;               ///< --timings (info): time and work of each pass
+  bool quiet = false;                 ///< --quiet: no progress or statistics
+  bool connect = false;               ///< --connect [NAME]: drive a bondsim3d viewer
+  std::string channel;                ///< the channel NAME ("" = the default)
+  double fps = 20.0;                  ///< --fps: frames per simulated second
+  std::string pace = "realtime";      ///< --pace realtime|fast
+  std::string onViewerLost = "stop";  ///< --on-viewer-lost stop|continue
+  double connectTimeout = 10.0;       ///< --connect-timeout: wait for a viewer this long [s]
+  double viewerTimeout = 0.75;        ///< --viewer-timeout: a frame unanswered this long = lost [s]
 };
 
 /// Parses the arguments after the command word; returns an error text or nullopt.

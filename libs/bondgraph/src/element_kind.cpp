@@ -135,7 +135,7 @@ std::vector<std::string> propertyNames(ElementKind kind) {
     case ElementKind::R:
       return {"e", "f"};
     case ElementKind::TF:
-      return {"m"};
+      return {"m", "m_flow"};
     case ElementKind::GY:
       return {"r"};
     case ElementKind::Input:

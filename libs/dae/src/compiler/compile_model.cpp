@@ -16,6 +16,7 @@
 #include "bondsim/dae/compiled_model.h"
 #include "compile_steps.h"
 #include "compiled_data.h"
+#include "energy_account.h"
 #include "error_control.h"
 #include "flattener.h"
 #include "index_reduction.h"
@@ -249,6 +250,14 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   d.externalBase = slots.size();
   for (const auto& s : sys.externals) slots.add(s);
   d.externalNames = sys.externals;
+  // energy accounting (docs/energy.md): its integrals join the quadratures, 0 at the start
+  const compiler::EnergyAccount energy =
+      options.energy ? compiler::energyAccount(sys) : compiler::EnergyAccount{};
+  const std::size_t modelQuadratures = d.quadratureNames.size();
+  for (const auto& q : energy.quadratureNames) {
+    d.quadratureNames.push_back(q);
+    d.quadratureInitial.push_back(0.0);
+  }
   d.quadratureBase = slots.size();
   for (const auto& q : d.quadratureNames) slots.add(q);
   d.signalBase = slots.size();
@@ -261,21 +270,6 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
 
   d.residual = expr::compile(residuals, slots);
-  d.quadratureRates = expr::compile(quadratureRates, slots);
-  {
-    std::set<std::size_t> read;
-    for (const Expr& rate : quadratureRates) {
-      for (const auto& v : expr::freeVariables(rate)) {
-        if (auto slot = slots.find(v); slot && *slot < 2 * d.n) read.insert(*slot % d.n);
-      }
-    }
-    d.quadratureInputs.assign(read.begin(), read.end());
-    for (const Expr& rate : quadratureRates) {
-      for (const auto& x : d.signalNames) {
-        d.quadraturesReadSignals = d.quadraturesReadSignals || expr::dependsOn(rate, x);
-      }
-    }
-  }
   log.mark("compile residual tapes");
   compiler::compileJacobian(d, residuals, slots);
   log.mark("compile Jacobian");
@@ -373,6 +367,26 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   }
   d.channels = expr::compile(channelValues, slots);
   d.outputs = expr::compile(outputValues, slots);
+  // the energy rates and columns read the unknowns as the outputs do
+  std::vector<Expr> energyValues;
+  for (const Expr& rate : energy.rates) quadratureRates.push_back(heldValue(rate));
+  for (const Expr& value : energy.values) energyValues.push_back(heldValue(value));
+  d.energy = expr::compile(energyValues, slots);
+  d.quadratureRates = expr::compile(quadratureRates, slots);
+  {
+    std::set<std::size_t> read;
+    for (const Expr& rate : quadratureRates) {
+      for (const auto& v : expr::freeVariables(rate)) {
+        if (auto slot = slots.find(v); slot && *slot < 2 * d.n) read.insert(*slot % d.n);
+      }
+    }
+    d.quadratureInputs.assign(read.begin(), read.end());
+    for (const Expr& rate : quadratureRates) {
+      for (const auto& x : d.signalNames) {
+        d.quadraturesReadSignals = d.quadraturesReadSignals || expr::dependsOn(rate, x);
+      }
+    }
+  }
   log.mark("compile starts and outputs");
 
   // info
@@ -384,7 +398,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.jacobianNonZeros = d.pattern.nonZeros();
   info.eventFunctions = roots.size();
   info.explicitEquations = part.explicitCount;
-  info.quadratures = d.quadratureNames.size();
+  info.quadratures = modelQuadratures;  // the energy integrals are counted apart
   info.uncontrolledStates = info.quadratures;
   info.timeSignals = d.signalNames.size();
   for (std::size_t i = 0; i < d.n; ++i) {
@@ -409,6 +423,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.channels = d.channelNames;
   info.outputs = d.outputNames;
   info.parameters = sys.parameters;
+  info.energy = energy.columns;
   info.causality = compiler::assignCausality(causalStructure, sys.bonds, indexReduction.dummyStates,
                                              indexReduction.dummyComponents);
   log.mark("assign causality");

@@ -66,6 +66,7 @@ struct CompiledData {
   std::vector<std::size_t> startTargets;       ///< the unknown each startValues output sets
   expr::Program channels;                      ///< display / ipc inputs
   expr::Program outputs;                       ///< named outputs
+  expr::Program energy;                        ///< energy columns (ModelInfo::energy)
   std::vector<std::string> channelNames;       ///< CSV order
   std::vector<std::string> outputNames;        ///< CSV order
   ModelInfo info;                              ///< counts and lists

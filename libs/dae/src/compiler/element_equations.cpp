@@ -235,8 +235,10 @@ void ElementBuilder::buildEquations() {
       break;
     case ElementKind::TF: {
       const Expr m = relation(required("m"), "m");
+      // a flow ratio of its own breaks e1 f1 = e2 f2: energy accounting names such a TF
+      const Expr mFlow = text("m_flow") != nullptr ? relation(*text("m_flow"), "m_flow") : m;
       equation(effort("1") - m * effort("2"), "effort ratio");
-      equation(flow("2") - m * flow("1"), "flow ratio");
+      equation(flow("2") - mFlow * flow("1"), "flow ratio");
       break;
     }
     case ElementKind::GY: {

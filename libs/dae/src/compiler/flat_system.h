@@ -66,6 +66,7 @@ struct FlatBond {
   FlatPortRef from, to;            ///< the elementary ends
   std::vector<FlatPortRef> ports;  ///< the word-model ports it passes, from `from` on
   std::vector<bool> fromOutside;   ///< per passed port: `from` lies outside that word model
+  std::string flow;                ///< its flow unknown
 };
 
 /// The flat model: unknowns, equations and everything named for outputs.

@@ -99,7 +99,8 @@ FlatSystem flatten(const bondgraph::Model& model, const CompileOptions& options)
                     {src.path, src.port->name, src.element, src.owner->component->kind},
                     {dst.path, dst.port->name, dst.element, dst.owner->component->kind},
                     {},
-                    {}};
+                    {},
+                    f};
       for (std::size_t k = 0; k < chain.through.size(); ++k) {
         const Terminal& p = walk.terminals[chain.through[k]];
         const std::string base =

@@ -454,6 +454,12 @@ void ModelDae::outputs(double t, std::span<const double> w, std::span<const doub
   run(model_.data().outputs, Tape::kOutputs, out);
 }
 
+void ModelDae::energy(double t, std::span<const double> w, std::span<const double> wdot,
+                      std::span<double> out) const {
+  load(t, w, wdot);
+  run(model_.data().energy, Tape::kEnergy, out);
+}
+
 std::size_t ModelDae::externalInputCount() const {
   return model_.data().externalNames.size();
 }

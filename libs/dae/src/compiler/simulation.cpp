@@ -27,6 +27,7 @@ SimulationResult evaluateOnly(const CompiledModel& model, ModelDae& system,
     system.initialValues({}, {});
     system.channels(t, {}, {}, row.channels);
     system.outputs(t, {}, {}, row.outputs);
+    system.energy(t, {}, {}, row.energy);
     row.time = t;
     if (!options.allowNonfinite) stopOnNonfinite(model, row, {});
     ++result.rows;
@@ -59,12 +60,14 @@ SimulationResult simulateWithSystem(const CompiledModel& model, const SolverOpti
   OutputRow row;
   row.channels.resize(model.channelNames().size());
   row.outputs.resize(model.outputNames().size());
+  row.energy.resize(model.info().energy.size());
   if (model.size() == 0) return evaluateOnly(model, system, options, row, onRow);
   IdaSolver solver(system, options);
   result.run = solver.run([&](double t, std::span<const double> w, std::span<const double> wdot) {
     row.time = t;
     system.channels(t, w, wdot, row.channels);
     system.outputs(t, w, wdot, row.outputs);
+    system.energy(t, w, wdot, row.energy);
     if (!options.allowNonfinite) stopOnNonfinite(model, row, w);
     ++result.rows;
     return onRow ? onRow(row, system) : true;

@@ -25,6 +25,10 @@ struct CompileOptions {
   /// Reduce a structural index of 2 (storage elements in derivative causality) to 1 by
   /// differentiating the hidden constraints, with dummy derivatives (docs/modelling-semantics.md).
   bool reduceIndex = true;
+  /// Account for energy (docs/energy.md): every component's power, the energy each storage
+  /// element stores, each resistor dissipates and each source supplies, integrated as
+  /// quadratures, and the balance residual; they fill OutputRow::energy.
+  bool energy = false;
   /// Parameter overrides (`--set NAME=VALUE`): a top-document name such as "m", or a dotted
   /// path such as "Chassis.m" for a parameter inside component Chassis. Unknown names are errors.
   std::map<std::string, double> parameterOverrides;

@@ -49,6 +49,27 @@ struct PortCausality {
   bool derivative = false;  ///< the component is a storage element in derivative causality
 };
 
+/// What an energy column holds (CompileOptions::energy, docs/energy.md).
+enum class EnergyRole {
+  Power,       ///< "<component>.P": power into the component, sum of its signed port powers [W]
+  Stored,      ///< "<C or I>.E_stored": integral of its power since the start [J]
+  Dissipated,  ///< "<R>.E_diss": integral of its power [J]
+  Supplied,    ///< "<SE or SF>.E_supplied": integral of the power it gives out [J]
+  Net,         ///< "<TF, GY, 0 or 1>.E_net": integral of its power, 0 when it conserves [J]
+  Throughput,  ///< "<component>.E_through": integral of the sum of |e f| over its ports [J]
+  BondFlow,    ///< "bond<k>.E_abs": integral of |e f| of scalar bond k [J]
+  Total,       ///< "energy.stored", ".supplied", ".dissipated", ".throughput", ".residual" [J]
+};
+
+/// One energy column of a run (OutputRow::energy, `bondsim-cli run --energy`).
+struct EnergyColumn {
+  std::string name;                     ///< e.g. "Rlc.C1.E_stored", "energy.residual"
+  std::string component;                ///< component path ("" for totals and bonds)
+  EnergyRole role = EnergyRole::Total;  ///< what it holds
+  bondgraph::ElementKind kind = bondgraph::ElementKind::Word;  ///< the component's kind
+  long bond = -1;  ///< BondFlow: the scalar bond (PortCausality::bond), else -1
+};
+
 /// Counts and lists for `bondsim-cli info`.
 struct ModelInfo {
   std::size_t differentialEquations = 0;       ///< n: states seen by IDA
@@ -76,6 +97,7 @@ struct ModelInfo {
   std::vector<ParameterValue> parameters;  ///< every parameter with its final value
   std::vector<PassTiming> passes;          ///< the compiler's passes, in order
   std::vector<PortCausality> causality;    ///< both ends (and word-model ports) of every bond
+  std::vector<EnergyColumn> energy;        ///< OutputRow::energy order; empty without the option
 };
 
 /// The flat, read-only, index-addressed DAE compiled from a bond-graph model: unknowns

@@ -94,6 +94,9 @@ class ModelDae : public DaeSystem {
   /// Named output values (outputNames order) at (t, w, w').
   void outputs(double t, std::span<const double> w, std::span<const double> wdot,
                std::span<double> out) const;
+  /// Energy column values (ModelInfo::energy order) at (t, w, w') [W or J].
+  void energy(double t, std::span<const double> w, std::span<const double> wdot,
+              std::span<double> out) const;
   /// Number of ipc output signals (values from the viewer).
   std::size_t externalInputCount() const;
   /// Name of ipc output signal i, e.g. "Pipe.y".
@@ -115,6 +118,7 @@ class ModelDae : public DaeSystem {
     kChannels,
     kOutputs,
     kQuadratures,
+    kEnergy,
     kCount
   };
   void run(const expr::Program& program, Tape tape, std::span<double> out) const;

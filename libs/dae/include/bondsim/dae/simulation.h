@@ -14,6 +14,7 @@ struct OutputRow {
   double time = 0.0;             ///< s
   std::vector<double> channels;  ///< CompiledModel::channelNames() order
   std::vector<double> outputs;   ///< CompiledModel::outputNames() order
+  std::vector<double> energy;    ///< ModelInfo::energy order [W or J]; empty without the option
 };
 
 /// What simulate() reports.
