@@ -7,6 +7,8 @@ add_library(bondsim_modeller_app STATIC
   src/component_item.cpp
   src/connection_item.cpp
   src/causal_strokes.cpp
+  src/power_flow.cpp
+  src/power_legend.cpp
   src/diagram_colours.cpp
   src/diagram_export.cpp
   src/diagram_print.cpp

@@ -74,8 +74,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption exportTo(
       "export", "save the diagram shown as .svg, .pdf or .png and quit", "file");
   const QCommandLineOption arrange("arrange", "lay the document shown out (Model > Arrange)");
+  const QCommandLineOption powerFlow(
+      "power-flow", "with --run: colour the bonds by their mean |power| (Model > Power Flow)");
   parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog,
-                     connectTo, fps, pace, exportTo, arrange});
+                     connectTo, fps, pace, exportTo, arrange, powerFlow});
   parser.process(app);
   if (parser.value(pace) != "realtime" && parser.value(pace) != "fast") {
     std::cerr << "bondsim: --pace expects realtime or fast\n";
@@ -133,6 +135,10 @@ int main(int argc, char** argv) {
     waitFor([&] { return !window.runPanel()->isRunning(); }, 600000);
     if (!window.runPanel()->summary().startsWith("Run finished"))
       std::cerr << "bondsim: " << window.runPanel()->summary().toStdString() << "\n";
+    if (parser.isSet(powerFlow) && !window.showPowerFlow()) {
+      std::cerr << "bondsim: --power-flow: no finished run to show\n";
+      return 1;
+    }
   }
   if (parser.isSet(showPlot)) {
     bondsim::ui::PlotWidget* plot = window.plotPanel()->plot(parser.value(showPlot));

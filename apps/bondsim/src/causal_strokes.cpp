@@ -32,7 +32,41 @@ End endOf(const std::map<Key, const dae::PortCausality*>& index, const std::stri
   return {true, it->second->effortIn, it->second->derivative};
 }
 
+// the entries of every element at endpoint `p` (one when it names an element)
+std::vector<const dae::PortCausality*> entriesAt(
+    const std::map<Key, const dae::PortCausality*>& index, const std::string& documentPath,
+    const bondgraph::EndPoint& p) {
+  std::string path = documentPath;
+  if (!p.component.empty())
+    path = documentPath.empty() ? p.component : documentPath + "." + p.component;
+  std::vector<const dae::PortCausality*> out;
+  for (int element = p.index < 0 ? 0 : p.index;; ++element) {
+    const auto it = index.find({path, p.port, element});
+    if (it == index.end()) break;
+    out.push_back(it->second);
+    if (p.index >= 0) break;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::vector<std::size_t>> scalarBonds(const std::vector<dae::PortCausality>& causality,
+                                                  const bondgraph::Document& doc,
+                                                  const DocumentPath& path) {
+  std::map<Key, const dae::PortCausality*> index;
+  for (const auto& c : causality) index.emplace(Key{c.component, c.port, c.element}, &c);
+  const std::string documentPath = pathText(path);
+  std::vector<std::vector<std::size_t>> out;
+  for (const auto& bond : doc.bonds) {
+    auto entries = entriesAt(index, documentPath, bond.from);
+    if (entries.empty()) entries = entriesAt(index, documentPath, bond.to);
+    std::vector<std::size_t> bonds;
+    for (const auto* c : entries) bonds.push_back(c->bond);
+    out.push_back(std::move(bonds));
+  }
+  return out;
+}
 
 std::vector<CausalStroke> causalStrokes(const std::vector<dae::PortCausality>& causality,
                                         const bondgraph::Document& doc, const DocumentPath& path) {

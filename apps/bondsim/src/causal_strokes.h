@@ -22,4 +22,11 @@ struct CausalStroke {
 std::vector<CausalStroke> causalStrokes(const std::vector<dae::PortCausality>& causality,
                                         const bondgraph::Document& doc, const DocumentPath& path);
 
+/// Per bond of `doc` (Document::bonds order) at `path`, the scalar bonds (PortCausality::bond)
+/// of its elements, found at its `from` end, else its `to` end; empty for a bond the built model
+/// does not hold.
+std::vector<std::vector<std::size_t>> scalarBonds(const std::vector<dae::PortCausality>& causality,
+                                                  const bondgraph::Document& doc,
+                                                  const DocumentPath& path);
+
 }  // namespace bondsim::modeller

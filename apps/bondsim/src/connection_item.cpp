@@ -36,8 +36,16 @@ void ConnectionItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
   if (points_.size() < 2) return;
   painter->setRenderHint(QPainter::Antialiasing);
   const DiagramColours colours = diagramColours(*this);
-  const QColor ink = isSelected() ? colours.selected : ref_.signal ? colours.signal : colours.ink;
-  painter->setPen(QPen(ink, isSelected() ? 2.0 : 1.4, ref_.signal ? Qt::DashLine : Qt::SolidLine));
+  const bool powered = powerColour_.isValid() && !ref_.signal && !isSelected();
+  const QColor ink = isSelected()  ? colours.selected
+                     : powered     ? powerColour_
+                     : ref_.signal ? colours.signal
+                                   : colours.ink;
+  painter->setPen(QPen(ink,
+                       isSelected() ? 2.0
+                       : powered    ? 4.0
+                                    : 1.4,
+                       ref_.signal ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap));
   for (std::size_t i = 1; i < points_.size(); ++i) painter->drawLine(points_[i - 1], points_[i]);
   painter->setPen(QPen(ink, 1.6));
   const QPointF end = points_.back(), before = points_[points_.size() - 2];
@@ -65,6 +73,11 @@ void ConnectionItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
 void ConnectionItem::setCausalStroke(int end, bool derivative) {
   strokeEnd_ = end;
   derivative_ = derivative;
+  update();
+}
+
+void ConnectionItem::setPowerColour(const QColor& colour) {
+  powerColour_ = colour;
   update();
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QGraphicsItem>
 #include <functional>
 #include <vector>
@@ -30,6 +31,10 @@ class ConnectionItem : public QGraphicsItem {
   void setCausalStroke(int end, bool derivative);
   /// The causal stroke's end (-1, +1 or 0).
   int causalStrokeEnd() const { return strokeEnd_; }
+  /// Draws the bond thick in `colour` (Model > Power Flow); an invalid colour draws it as usual.
+  void setPowerColour(const QColor& colour);
+  /// The Power Flow colour (invalid when none).
+  const QColor& powerColour() const { return powerColour_; }
   /// Draws line, arrow, causal stroke and (when selected) corner handles.
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
@@ -53,6 +58,7 @@ class ConnectionItem : public QGraphicsItem {
   int dragging_ = -1;
   int strokeEnd_ = 0;
   bool derivative_ = false;
+  QColor powerColour_;
 };
 
 }  // namespace bondsim::modeller

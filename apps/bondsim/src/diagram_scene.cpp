@@ -15,6 +15,7 @@
 #include "diagram_geometry.h"
 #include "document_port_item.h"
 #include "model_document.h"
+#include "power_legend.h"
 
 namespace bondsim::modeller {
 
@@ -36,13 +37,21 @@ bondgraph::Point boundarySide(const QRectF& frame, const bondgraph::DocumentPort
 DiagramScene::DiagramScene(ModelDocument* doc, DocumentPath path, QObject* parent)
     : QGraphicsScene(parent), doc_(doc), path_(std::move(path)) {
   // a Build's strokes hold for the model that was built: an edit hides them
-  connect(doc_, &ModelDocument::changed, this, [this] { causality_.clear(); });
+  connect(doc_, &ModelDocument::changed, this, [this] {
+    causality_.clear();
+    powerFlow_ = {};
+  });
   connect(doc_, &ModelDocument::changed, this, &DiagramScene::scheduleRebuild);
   rebuild();
 }
 
 void DiagramScene::setCausality(std::vector<dae::PortCausality> causality) {
   causality_ = std::move(causality);
+  rebuild();
+}
+
+void DiagramScene::setPowerFlow(PowerFlow flow) {
+  powerFlow_ = std::move(flow);
   rebuild();
 }
 
@@ -97,6 +106,9 @@ void DiagramScene::rebuild() {
       Q_EMIT statusMessage(QString::fromStdString(*reason));
   };
   const std::vector<CausalStroke> strokes = causalStrokes(causality_, *d, path_);
+  const std::vector<double> power =
+      powerFlow_.empty() ? std::vector<double>{} : documentBondPower(powerFlow_, *d, path_);
+  const double topPower = largestBondPower(powerFlow_);
   for (bool signal : {false, true}) {
     const auto& list = signal ? d->signals : d->bonds;
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -109,12 +121,21 @@ void DiagramScene::rebuild() {
       auto* item = new ConnectionItem(ref, pts, onEdit);
       if (!signal && i < strokes.size())
         item->setCausalStroke(strokes[i].end, strokes[i].derivative);
+      if (!signal && i < power.size() && power[i] >= 0.0)
+        item->setPowerColour(powerColour(diagramColours(palette()), power[i], topPower));
       addItem(item);
       item->setSelected(std::find(keep.connections.begin(), keep.connections.end(), ref) !=
                         keep.connections.end());
     }
   }
   if (frame.isNull()) frame = QRectF(0, 0, 600, 400);
+  if (!powerFlow_.empty()) {
+    // the Power Flow legend under the diagram
+    auto* legend = new PowerLegend(topPower, powerFlow_.duration);
+    legend->setPos(frame.left(), frame.bottom() + 20);
+    addItem(legend);
+    frame |= legend->sceneBoundingRect();
+  }
   setSceneRect(frame.adjusted(-200, -200, 200, 200));
 }
 

@@ -6,6 +6,7 @@
 #include "bondsim/dae/compiled_model.h"
 #include "document_path.h"
 #include "model_edits.h"
+#include "power_flow.h"
 
 class QGraphicsLineItem;
 
@@ -33,6 +34,11 @@ class DiagramScene : public QGraphicsScene {
   /// Shows the causal strokes of a Build of this model (ModelInfo::causality) until the model
   /// changes; an empty list hides them.
   void setCausality(std::vector<dae::PortCausality> causality);
+  /// Colours every bond by its mean |power| over a run, with a legend (Model > Power Flow),
+  /// until the model changes; an empty flow takes the colours away.
+  void setPowerFlow(PowerFlow flow);
+  /// The Power Flow shown (empty when none).
+  const PowerFlow& powerFlow() const { return powerFlow_; }
   /// The selected components and connections.
   Selection selection() const;
   /// The selected component names, in selection order.
@@ -80,6 +86,7 @@ class DiagramScene : public QGraphicsScene {
   ModelDocument* doc_;
   DocumentPath path_;
   std::vector<dae::PortCausality> causality_;  // of the last Build, until an edit
+  PowerFlow powerFlow_;                        // of the last run, until an edit
   double grid_ = 10.0;
   bool rebuildPending_ = false;
   std::optional<bondgraph::EndPoint> dragFrom_;

@@ -90,11 +90,12 @@ int portDimension(const bondgraph::Model& model, const bondgraph::Library& libra
 
 }  // namespace
 
-BuildResult buildModel(const bondgraph::Model& model) {
+BuildResult buildModel(const bondgraph::Model& model, bool energy) {
   BuildResult result;
   try {
     std::shared_ptr<bondgraph::Library> library;
-    const dae::CompileOptions options = compileOptionsFor(model, library);
+    dae::CompileOptions options = compileOptionsFor(model, library);
+    options.energy = energy;
     bondgraph::checkReferences(model, *library);
     auto compiled = std::make_shared<dae::CompiledModel>(dae::compileModel(model, options));
     result.sizeReport = compiled->info().sizeReport;

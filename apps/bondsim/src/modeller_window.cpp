@@ -244,6 +244,7 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   addAction(model, "run", tr("&Run..."), QKeySequence(tr("Ctrl+Shift+R")),
             [this] { openRunDialog(); });
   addAction(model, "stop", tr("&Stop"), QKeySequence(), [this] { run_->stop(); });
+  addAction(model, "powerFlow", tr("Power &Flow"), QKeySequence(), [this] { showPowerFlow(); });
   model->addSeparator();
   addAction(model, "arrange", tr("&Arrange"), QKeySequence(tr("Ctrl+L")), [this] {
     DocumentTab* t = currentTab();
@@ -534,6 +535,24 @@ bool ModellerWindow::run(const RunChoice& choice) {
     report(setRunSettings(*t->document(), choice.run));
   statusBar()->showMessage(tr("Running ..."));
   return run_->start(*t->document(), choice);
+}
+
+bool ModellerWindow::showPowerFlow() {
+  DocumentTab* t = currentTab();
+  if (t == nullptr) return false;
+  if (run_->powerFlowSource() != t->document()) {
+    statusBar()->showMessage(tr("Power Flow shows the last run of this model: run it first"));
+    return false;
+  }
+  // every tab of the model that ran: its bonds coloured by their mean |power|, with a legend
+  for (int i = 0; i < documents_->count(); ++i) {
+    auto* tab = static_cast<DocumentTab*>(documents_->widget(i));
+    if (tab->document() == t->document()) tab->scene()->setPowerFlow(run_->powerFlow());
+  }
+  action("fit")->trigger();  // the legend under the diagram in view
+  statusBar()->showMessage(tr("Power Flow: the bonds' mean |power| over the last run, up to %1 W")
+                               .arg(QString::number(largestBondPower(run_->powerFlow()), 'g', 3)));
+  return true;
 }
 
 void ModellerWindow::openRunDialog() {

@@ -47,6 +47,9 @@ class ModellerWindow : public QMainWindow {
   std::string placeItem(const QString& key, QPointF scenePos);
   /// Starts building the current model (Model > Build).
   bool build();
+  /// Model > Power Flow: colours the bonds of the current model's tabs by their mean |power|
+  /// over its last run, with a legend; false (and a status message) without such a run.
+  bool showPowerFlow();
   /// Starts a run of the current model with `choice` (what the Run dialog does on OK).
   bool run(const RunChoice& choice);
   /// Exports the current document's diagram to `file` (.svg, .pdf or .png, see

@@ -70,6 +70,10 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
         std::chrono::milliseconds(static_cast<long>(choice.connectTimeout * 1000));
   }
   worker_ = new SimulationWorker(doc.model(), options, viewer, this);
+  powerFlow_ = {};
+  source_ = &doc;
+  disconnect(sourceChanged_);
+  sourceChanged_ = connect(&doc, &ModelDocument::changed, this, [this] { powerFlow_ = {}; });
   link_->setVisible(choice.connectToViewer);
   link_->clear();
   connect(
@@ -99,6 +103,7 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
       plotsReady_ = true;
     }
     drain();
+    powerFlow_ = worker_->powerFlow();
     const bool ok = worker_->error().empty();
     summary_->setText(
         ok ? tr("Run finished: %1").arg(QString::fromStdString(worker_->statisticsText()))

@@ -3,6 +3,7 @@
 #include <QWidget>
 
 #include "bondsim/dae/solver_options.h"
+#include "power_flow.h"
 #include "run_dialog.h"
 
 class QLabel;
@@ -38,6 +39,11 @@ class RunPanel : public QWidget {
   QString summary() const;
   /// The viewer link's state ("" for a run without the viewer).
   QString linkState() const;
+  /// The mean |power| of every bond over the last finished run (empty before one).
+  const PowerFlow& powerFlow() const { return powerFlow_; }
+  /// The document the power flow belongs to (compared, never followed; nullptr when none). An
+  /// edit of it takes the power flow away.
+  const ModelDocument* powerFlowSource() const { return powerFlow_.empty() ? nullptr : source_; }
 
  Q_SIGNALS:
   /// The run ended; `ok` is false when it failed.
@@ -57,6 +63,9 @@ class RunPanel : public QWidget {
   SimulationWorker* worker_ = nullptr;
   bool plotsReady_ = false;
   QString plotProblem_;  ///< why an outputs x-y pair was left out, "" when none was
+  PowerFlow powerFlow_;  ///< of the last finished run
+  const ModelDocument* source_ = nullptr;  ///< what the last run ran
+  QMetaObject::Connection sourceChanged_;  ///< its edits clear powerFlow_
 };
 
 }  // namespace bondsim::modeller

@@ -1,5 +1,6 @@
 #include "simulation_worker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -40,13 +41,17 @@ std::vector<std::string> SimulationWorker::outputNames() const {
 
 bool SimulationWorker::push(const dae::OutputRow& row) {
   std::lock_guard lock(mutex_);
+  if (outputRows_ == 0) startTime_ = row.time;
+  lastTime_ = row.time;
+  lastEnergy_ = row.energy;
   rows_.push_back(row);
   ++outputRows_;
   return !stopRequested_.load();
 }
 
 void SimulationWorker::run() {
-  const BuildResult build = buildModel(model_);
+  // the run accounts for energy: the report's balance and Model > Power Flow
+  const BuildResult build = buildModel(model_, true);
   if (!build.compiled) {
     error_ = build.errors.empty() ? "build failed" : build.errors.front().text;
     return;
@@ -55,6 +60,7 @@ void SimulationWorker::run() {
     std::lock_guard lock(mutex_);
     channels_ = build.compiled->channelNames();
     outputs_ = build.compiled->outputNames();
+    info_ = build.compiled->info();
   }
   built_ = true;
   Q_EMIT modelBuilt();
@@ -139,7 +145,27 @@ std::string SimulationWorker::statisticsText() const {
                 s.wallTimeSeconds);
   std::string out = text;
   if (viewerStats_) out += "\nviewer: " + ipc::summary(*viewerStats_);
+  if (const auto balance = energyBalance()) out += "\n" + dae::describeBalance(*balance);
   return out;
+}
+
+std::optional<dae::EnergyBalance> SimulationWorker::energyBalance() const {
+  std::lock_guard lock(mutex_);
+  if (outputRows_ == 0 || lastEnergy_.size() != info_.energy.size() || info_.energy.empty())
+    return std::nullopt;
+  return dae::energyBalance(info_.energy, lastEnergy_);
+}
+
+PowerFlow SimulationWorker::powerFlow() const {
+  std::lock_guard lock(mutex_);
+  PowerFlow flow;
+  if (outputRows_ == 0 || lastEnergy_.size() != info_.energy.size()) return flow;
+  std::size_t bonds = 0;
+  for (const auto& c : info_.causality) bonds = std::max(bonds, c.bond + 1);
+  flow.causality = info_.causality;
+  flow.meanPower = dae::meanBondPower(info_.energy, lastEnergy_, lastTime_ - startTime_, bonds);
+  flow.duration = lastTime_ - startTime_;
+  return flow;
 }
 
 }  // namespace bondsim::modeller

@@ -11,8 +11,10 @@
 
 #include "bondsim/bondgraph/model.h"
 #include "bondsim/coupling/viewer_coupling.h"
+#include "bondsim/dae/energy_balance.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/ipc/pacing_stats.h"
+#include "power_flow.h"
 
 namespace bondsim::modeller {
 
@@ -48,6 +50,10 @@ class SimulationWorker : public QThread {
   const dae::SolverOptions& options() const { return options_; }
   /// The frame counts of a connected run (valid after finished).
   const std::optional<ipc::PacingStats>& viewerStats() const { return viewerStats_; }
+  /// The energy balance at the last row (valid after finished; nullopt before any row).
+  std::optional<dae::EnergyBalance> energyBalance() const;
+  /// The power flow of the run (valid after finished; empty before any row).
+  PowerFlow powerFlow() const;
 
  Q_SIGNALS:
   /// The model compiled; channel and output names are known.
@@ -75,6 +81,9 @@ class SimulationWorker : public QThread {
   dae::SimulationResult result_;
   std::string error_;
   std::optional<ipc::PacingStats> viewerStats_;
+  dae::ModelInfo info_;                      ///< of the compiled model: energy columns, causality
+  std::vector<double> lastEnergy_;           ///< the energy columns of the last row
+  double startTime_ = 0.0, lastTime_ = 0.0;  ///< of the first and the last row [s]
 };
 
 }  // namespace bondsim::modeller
