@@ -308,6 +308,11 @@ add_custom_target(tutorial-images
 
 # the causal strokes a Build draws on the bonds (the RLC circuit, derivative causality, word-model
 # ports, hidden by an edit)
+bondsim_add_qtest(bondsim_power_flow_test
+  SOURCES bondsim_power_flow_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim_causal_strokes_test
   SOURCES bondsim_causal_strokes_test.cpp
   LIBS bondsim_modeller_app
