@@ -105,7 +105,9 @@ TEST(CliEnergy, InfoRefusesTheRunOnlyOption) {
   const auto r =
       runProcess(BONDSIM_CLI, {"info", BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--energy"});
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("--energy"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bondsim-cli: unknown option '--energy' for 'info' (see --help)"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

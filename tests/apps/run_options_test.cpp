@@ -90,5 +90,14 @@ TEST(RunOptions, AllowNonfiniteIsARunOption) {
             "unknown option '--allow-nonfinite' for 'info' (see --help)");
 }
 
+TEST(RunOptions, EnergyIsARunOption) {
+  RunOptions options;
+  EXPECT_FALSE(options.energy);
+  EXPECT_FALSE(parseRunOptions("run", {"model.bgm", "--energy"}, options));
+  EXPECT_TRUE(options.energy);
+  EXPECT_EQ(refusal({"model.bgm", "--energy"}, "info"),
+            "unknown option '--energy' for 'info' (see --help)");
+}
+
 }  // namespace
 }  // namespace bondsim::cli
