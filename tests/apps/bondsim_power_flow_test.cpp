@@ -112,6 +112,36 @@ class PowerFlowTest : public QObject {
     for (ConnectionItem* c : bonds(tab)) QVERIFY(!c->powerColour().isValid());
     QVERIFY(!window.showPowerFlow());
   }
+
+  // a vector bond shows the sum of its elements; inside a word model each bond its own element
+  void aVectorBondSumsItsElements() {
+    ModellerWindow window;
+    window.show();
+    QVERIFY(window.openFile(BONDSIM_SOURCE_DIR "/models/examples/hierarchical_vector.bgm"));
+    DocumentTab* tab = window.currentTab();
+    RunChoice choice;
+    choice.run = tab->document()->model().run;
+    QVERIFY(window.run(choice));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.runPanel()->isRunning(), 120000);
+    QVERIFY(window.showPowerFlow());
+    const PowerFlow& flow = window.runPanel()->powerFlow();
+    const auto& model = tab->document()->model();
+    const auto top = documentBondPower(flow, model.root, {});  // Forces.out -> Osc.drive
+    QCOMPARE(top.size(), std::size_t(1));
+    const auto& forces = model.root.components.front();
+    QCOMPARE(forces.name, std::string("Forces"));
+    const auto inside = documentBondPower(flow, *forces.document, {"Forces"});  // F1, F2
+    QCOMPARE(inside.size(), std::size_t(2));
+    QVERIFY(inside[0] > 0.0 && inside[1] > 0.0);
+    // the same scalar bonds seen from both sides of the word model's port
+    QVERIFY2(std::abs(top[0] - (inside[0] + inside[1])) <= 1e-12 * top[0],
+             qPrintable(QString("%1 vs %2 + %3").arg(top[0]).arg(inside[0]).arg(inside[1])));
+    QVERIFY(largestBondPower(flow) >= std::max(inside[0], inside[1]));
+    const auto items = bonds(tab);
+    QCOMPARE(items.size(), std::size_t(1));
+    QVERIFY(items.front()->powerColour().isValid());
+    QVERIFY(legendOf(tab) != nullptr);
+  }
 };
 
 QTEST_MAIN(PowerFlowTest)

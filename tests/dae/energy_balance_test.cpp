@@ -97,8 +97,11 @@ TEST(EnergyBalance, TheRlcStoresWhatItsOwnStateColumnsSay) {
   const auto dissipated = run.column("R1.E_diss"), supplied = run.column("U.E_supplied");
   const double scale = std::max(maxAbs(capacitor), maxAbs(inductor));
   ASSERT_GT(scale, 1e-5);  // 0.5 C U0^2 = 5e-5 J at the end
+  const auto resistorPower = run.column("R1.P");
   double resistorIntegral = 0.0;
   for (std::size_t r = 0; r < run.time.size(); ++r) {
+    // the power into the resistor is R i^2: positive, by the half arrow J.r -> R1.p
+    EXPECT_NEAR(resistorPower[r], resistance * i[r] * i[r], 1e-12) << run.time[r];
     EXPECT_NEAR(capacitor[r], q[r] * q[r] / (2.0 * cap), 1e-5 * scale) << run.time[r];
     EXPECT_NEAR(inductor[r], 0.5 * inductance * i[r] * i[r], 1e-5 * scale) << run.time[r];
     if (r > 0) {
