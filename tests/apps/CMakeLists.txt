@@ -66,6 +66,13 @@ bondsim_add_gtest(cli_hybrid_test
 target_compile_definitions(cli_hybrid_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_hybrid_test bondsim-cli)
 
+bondsim_add_gtest(cli_energy_test
+  SOURCES cli_energy_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_energy_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_energy_test bondsim-cli)
+
 bondsim_add_gtest(cli_nonfinite_test
   SOURCES cli_nonfinite_test.cpp
   LIBS bondsim_test_support
@@ -301,6 +308,11 @@ add_custom_target(tutorial-images
 
 # the causal strokes a Build draws on the bonds (the RLC circuit, derivative causality, word-model
 # ports, hidden by an edit)
+bondsim_add_qtest(bondsim_power_flow_test
+  SOURCES bondsim_power_flow_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim_causal_strokes_test
   SOURCES bondsim_causal_strokes_test.cpp
   LIBS bondsim_modeller_app
