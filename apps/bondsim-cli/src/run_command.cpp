@@ -1,7 +1,9 @@
 #include "run_command.h"
 
+#include <charconv>
 #include <chrono>
 #include <memory>
+#include <string_view>
 
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/coupling/viewer_coupling.h"
@@ -120,7 +122,11 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           if (!options.quiet && now - lastReport > std::chrono::seconds(1)) {
             lastReport = now;
             const double span = solver.endTime - solver.startTime;
-            err << "bondsim-cli: t = " << formatCsvNumber(r.time) << " s ("
+            // six significant digits: a grid time k h prints as 46.66, not 46.660000000000004
+            char t[32];
+            const auto printed =
+                std::to_chars(t, t + sizeof t, r.time, std::chars_format::general, 6);
+            err << "bondsim-cli: t = " << std::string_view(t, printed.ptr) << " s ("
                 << static_cast<int>(100.0 * (r.time - solver.startTime) / span) << " %)\n";
           }
           return true;
