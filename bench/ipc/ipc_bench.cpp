@@ -77,7 +77,7 @@ std::map<long, Percentiles> gRoundTrip;  // joints -> µs
 std::map<long, Percentiles> gCodecOnly;  // joints -> µs
 
 ipc::Frame makeFrame(long joints, double time) {
-  ipc::Frame frame{time, {}};
+  ipc::Frame frame{time, {}, {}};
   for (long j = 0; j < joints; ++j)
     frame.jointValues.push_back(0.001 * static_cast<double>(j) + time);
   return frame;

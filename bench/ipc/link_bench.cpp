@@ -61,7 +61,7 @@ std::vector<double> gSessionSeconds;  // wall time of each whole session, s
 std::vector<double> gRoundTrips;      // every frame's round trip, s
 
 void BM_FastSession1000Frames(benchmark::State& state) {
-  ipc::Hello hello{"bench", 0, benchScene().joints, benchScene().probes};
+  ipc::Hello hello{"bench", 0, benchScene().joints, benchScene().probes, "", "", 0.0, 0.0};
   std::vector<double> values(kJoints, 0.0);
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();

@@ -19,12 +19,12 @@ int main(int argc, char** argv) {
   const std::filesystem::path folder = argv[1];
   std::filesystem::create_directories(folder);
   const std::vector<std::pair<std::string, ipc::Message>> seeds = {
-      {"hello", ipc::Hello{"robotino", 4242, {"base/wheel1", "base/wheel2"}, {"tip"}}},
-      {"hello_empty", ipc::Hello{"", 1, {}, {}}},
+      {"hello", ipc::Hello{"robotino", 4242, {"base/wheel1", "base/wheel2"}, {"tip"}, "", "", 0.0, 0.0}},
+      {"hello_empty", ipc::Hello{"", 1, {}, {}, "", "", 0.0, 0.0}},
       {"binding_ok", ipc::BindingReport{true, {}, {"joint arm/j3 is not driven"}}},
       {"binding_refused", ipc::BindingReport{false, {"unknown joint a/b", "unknown probe p"}, {}}},
-      {"frame", ipc::Frame{3.25, {1.0, -2.5, 1e-300, 6.0221e23}}},
-      {"frame_empty", ipc::Frame{0.0, {}}},
+      {"frame", ipc::Frame{3.25, {1.0, -2.5, 1e-300, 6.0221e23}, {}}},
+      {"frame_empty", ipc::Frame{0.0, {}, {}}},
       {"reply", ipc::Reply{0.02, {{1.0, 2.0, 3.0}, {-0.5, 0.0, 1e-9}}}},
       {"bye", ipc::Bye{}},
   };

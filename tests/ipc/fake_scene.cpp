@@ -10,7 +10,7 @@ SceneNames fakeScene() {
 }
 
 Hello fakeHello(std::vector<std::string> joints, std::vector<std::string> probes) {
-  return Hello{"fake", 0, std::move(joints), std::move(probes)};
+  return Hello{"fake", 0, std::move(joints), std::move(probes), "", "", 0.0, 0.0};
 }
 
 Hello baseHello() {

@@ -46,7 +46,7 @@ TEST(LinkSession, TwoHundredFastFramesAreAnsweredExactly) {
     ASSERT_TRUE(link.lastReply().has_value());
     EXPECT_EQ(link.lastReply()->frameTime, t) << "frame " << k;
     // exact doubles: the viewer computed the same expressions on the values it received
-    EXPECT_EQ(link.lastReply()->probes, testing::fakeProbes(link.hello(), Frame{t, values}))
+    EXPECT_EQ(link.lastReply()->probes, testing::fakeProbes(link.hello(), Frame{t, values, {}}))
         << "frame " << k;
   }
   const PacingStats stats = pacer.finish();

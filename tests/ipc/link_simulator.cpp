@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       const auto& reply = link.lastReply();
       if (pacing.mode == ipc::PacingMode::Fast &&
           (!reply || reply->frameTime != t ||
-           reply->probes != ipc::testing::fakeProbes(link.hello(), ipc::Frame{t, values}))) {
+           reply->probes != ipc::testing::fakeProbes(link.hello(), ipc::Frame{t, values, {}}))) {
         std::fprintf(stderr, "link_simulator: wrong reply to frame %d\n", k);
         return 3;
       }

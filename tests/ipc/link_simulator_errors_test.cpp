@@ -62,6 +62,25 @@ TEST(LinkSimulatorErrors, UnansweredHelloIsSentAgainAfterTheRetryTime) {
   EXPECT_TRUE(link.bindingReport().ok);
 }
 
+TEST(LinkSimulatorErrors, ViewerOfAnOlderProtocolIsRefusedNamingBothVersions) {
+  // a version 1 viewer: it cannot read our hello and answers with its own (version 1) bye
+  ScriptedViewer viewer([](Channel& owner) {
+    auto bytes = owner.receive(kWait);
+    if (!bytes) return;
+    auto bye = encode(Bye{});
+    bye[4] = std::byte{1};
+    (void)owner.send(bye, kWait);
+  });
+  try {
+    (void)SimulatorLink::connect(viewer.name, testing::baseHello(), kWait);
+    FAIL() << "expected LinkError";
+  } catch (const LinkError& e) {
+    EXPECT_EQ(std::string(e.what()), "the viewer on channel '" + viewer.name +
+                                         "' sent a bad message: stale protocol version 1, this "
+                                         "build speaks version 2");
+  }
+}
+
 TEST(LinkSimulatorErrors, SilentViewerTimesOutWithAClearError) {
   ScriptedViewer viewer([](Channel& owner) { (void)next(owner); });
   try {

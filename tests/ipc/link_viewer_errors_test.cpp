@@ -41,7 +41,7 @@ void post(Channel& client, const Message& message) {
 
 Message next(Channel& client) {
   auto bytes = client.receive(kWait);
-  if (!bytes) return Hello{"nothing received", 0, {}, {}};
+  if (!bytes) return Hello{"nothing received", 0, {}, {}, "", "", 0.0, 0.0};
   return std::get<Message>(decode(*bytes));
 }
 
@@ -77,10 +77,48 @@ TEST(LinkViewerErrors, GarbageIsAProtocolErrorAndTheViewerRecovers) {
   EXPECT_TRUE(std::get<BindingReport>(next(fresh)).ok);
 }
 
+TEST(LinkViewerErrors, HelloOfAnOlderProtocolIsRefusedWithAReportItCanRead) {
+  Fixture f(fakeHandlers(ownHello()));
+  auto hello = encode(ownHello());
+  hello[4] = std::byte{1};  // a version 1 simulator's hello
+  ASSERT_TRUE(f.client.send(hello, kWait));
+  ASSERT_TRUE(f.viewer.poll(kWait));
+  EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
+  EXPECT_EQ(f.viewer.status().text,
+            "refused a simulator speaking protocol version 1: this viewer speaks version 2");
+  // the answer is a binding report in the simulator's own version
+  auto bytes = f.client.receive(kWait);
+  ASSERT_TRUE(bytes.has_value());
+  ASSERT_TRUE(peekHeader(*bytes).has_value());
+  EXPECT_EQ(peekHeader(*bytes)->version, 1);
+  (*bytes)[4] = std::byte{2};
+  const auto report = std::get<BindingReport>(std::get<Message>(decode(*bytes)));
+  EXPECT_FALSE(report.ok);
+  ASSERT_EQ(report.errors.size(), 1u);
+  EXPECT_EQ(report.errors[0],
+            "the viewer speaks protocol version 2, the simulator version 1: use a simulator and "
+            "viewer of the same release");
+}
+
+TEST(LinkViewerErrors, FrameWithoutTheHellosColourValueEndsTheSession) {
+  Hello coloured = ownHello();
+  coloured.colourName = "Pipe.err";
+  coloured.colourUnits = "m";
+  Fixture f(fakeHandlers(coloured));
+  post(f.client, coloured);
+  ASSERT_TRUE(f.viewer.poll(kWait));
+  ASSERT_TRUE(std::get<BindingReport>(next(f.client)).ok);
+  post(f.client, Frame{0.25, {1.0, 2.0, 3.0}, {}});
+  ASSERT_TRUE(f.viewer.poll(kWait));
+  EXPECT_EQ(f.viewer.status().text,
+            "protocol error from the simulator: frame at t = 0.25 s has 0 colour values but the "
+            "hello named 1 colour channel");
+}
+
 TEST(LinkViewerErrors, FrameWithTheWrongValueCountEndsTheSession) {
   Fixture f(fakeHandlers(ownHello()));
   f.bind();
-  post(f.client, Frame{0.25, {1.0}});
+  post(f.client, Frame{0.25, {1.0}, {}});
   EXPECT_TRUE(f.viewer.poll(kWait));
   EXPECT_EQ(f.viewer.status(),
             (ViewerStatus{ViewerState::Error, "", 0,
@@ -91,7 +129,7 @@ TEST(LinkViewerErrors, FrameWithTheWrongValueCountEndsTheSession) {
 
 TEST(LinkViewerErrors, FrameBeforeHelloIsAProtocolError) {
   Fixture f(fakeHandlers(ownHello()));
-  post(f.client, Frame{1.5, {1.0, 2.0, 3.0}});
+  post(f.client, Frame{1.5, {1.0, 2.0, 3.0}, {}});
   EXPECT_TRUE(f.viewer.poll(kWait));
   EXPECT_EQ(f.viewer.status().text,
             "protocol error from the simulator: a frame (t = 1.5 s) arrived before any hello");
@@ -100,7 +138,7 @@ TEST(LinkViewerErrors, FrameBeforeHelloIsAProtocolError) {
 TEST(LinkViewerErrors, FailingFrameHandlerEndsTheSessionWithItsText) {
   Fixture f(fakeHandlers(ownHello(), true));
   f.bind();
-  post(f.client, Frame{0.5, {1.0, 2.0, 3.0}});
+  post(f.client, Frame{0.5, {1.0, 2.0, 3.0}, {}});
   EXPECT_TRUE(f.viewer.poll(kWait));
   EXPECT_EQ(f.viewer.status().state, ViewerState::Error);
   EXPECT_EQ(f.viewer.status().text, "the viewer failed on the frame at t = 0.5 s: renderer gone");

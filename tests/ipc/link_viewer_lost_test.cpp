@@ -86,7 +86,7 @@ TEST(LinkViewerLost, KilledViewerWithContinueKeepsTheRealtimeRunGoing) {
   const int k = static_cast<int>(run.heldReply->frameTime * 20.0 + 0.5);
   EXPECT_EQ(run.heldReply->probes,
             testing::fakeProbes(testing::baseHello(),
-                                Frame{frameTime(k, 20.0), testing::fakeValues(k, 3)}));
+                                Frame{frameTime(k, 20.0), testing::fakeValues(k, 3), {}}));
 }
 
 TEST(LinkViewerLost, KilledViewerWithContinueKeepsTheFastRunGoing) {

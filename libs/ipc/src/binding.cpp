@@ -1,5 +1,7 @@
 #include "bondsim/ipc/binding.h"
 
+#include <charconv>
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -9,6 +11,13 @@ namespace {
 
 // the list texts together may take this many bytes; the rest of the message is tiny
 constexpr std::size_t kListBudgetBytes = 28000;
+
+// shortest round-trip text of a number, independent of the locale
+std::string numberText(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
 
 std::string quoted(const std::string& name) {
   return "'" + name + "'";
@@ -65,6 +74,18 @@ BindingReport bindToScene(const Hello& hello, const SceneNames& scene) {
     } else if (!asked.insert(probe).second) {
       report.warnings.push_back("probe " + quoted(probe) + " is asked for twice");
     }
+  }
+  // the trace colour channel: any name, a finite range with min <= max (equal: the values seen)
+  if (!hello.colourName.empty() &&
+      !(std::isfinite(hello.colourMin) && std::isfinite(hello.colourMax) &&
+        hello.colourMin <= hello.colourMax)) {
+    report.errors.push_back("trace colour channel " + quoted(hello.colourName) +
+                            " has no valid range (min " + numberText(hello.colourMin) +
+                            ", max " + numberText(hello.colourMax) + ")");
+  }
+  if (hello.colourName.empty() && !hello.colourUnits.empty()) {
+    report.errors.push_back("the hello gives trace colour units " + quoted(hello.colourUnits) +
+                            " but names no trace colour channel");
   }
   // scene order, so that the warnings read like the scene tree
   for (const std::string& joint : scene.joints) {

@@ -17,6 +17,10 @@ Message readHello(WireReader& r) {
   m.pid = r.i32();
   m.jointNames = r.stringList("joint name");
   m.probeNames = r.stringList("probe name");
+  m.colourName = r.string("colour name");
+  m.colourUnits = r.string("colour units");
+  m.colourMin = r.f64();
+  m.colourMax = r.f64();
   return m;
 }
 
@@ -38,6 +42,9 @@ Message readFrame(WireReader& r) {
   const std::size_t n = r.count("joint value", 8);
   m.jointValues.reserve(n);
   for (std::size_t i = 0; i < n; ++i) m.jointValues.push_back(r.f64());
+  const std::size_t c = r.count("colour value", 8);
+  m.colour.reserve(c);
+  for (std::size_t i = 0; i < c; ++i) m.colour.push_back(r.f64());
   return m;
 }
 
@@ -118,6 +125,16 @@ Message readMessage(std::span<const std::byte> bytes) {
 }
 
 }  // namespace
+
+std::optional<HeaderFields> peekHeader(std::span<const std::byte> bytes) {
+  if (bytes.size() < kHeaderBytes) return std::nullopt;
+  WireReader header(bytes.first(kHeaderBytes), "header");
+  if (header.u32() != kProtocolMagic) return std::nullopt;
+  HeaderFields fields;
+  fields.version = header.u16();
+  fields.type = header.u16();
+  return fields;
+}
 
 DecodeResult decode(std::span<const std::byte> bytes) {
   try {

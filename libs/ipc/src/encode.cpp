@@ -17,6 +17,10 @@ void writePayload(WireWriter& w, const Hello& m) {
   w.i32(m.pid);
   w.stringList(m.jointNames, "hello joint name");
   w.stringList(m.probeNames, "hello probe name");
+  w.string(m.colourName, "hello colour name");
+  w.string(m.colourUnits, "hello colour units");
+  w.f64(m.colourMin);
+  w.f64(m.colourMax);
 }
 
 void writePayload(WireWriter& w, const BindingReport& m) {
@@ -29,6 +33,8 @@ void writePayload(WireWriter& w, const Frame& m) {
   w.f64(m.time);
   w.count(m.jointValues.size(), "frame joint value");
   for (const double v : m.jointValues) w.f64(v);
+  w.count(m.colour.size(), "frame colour value");
+  for (const double v : m.colour) w.f64(v);
 }
 
 void writePayload(WireWriter& w, const Reply& m) {
@@ -61,6 +67,14 @@ std::vector<std::byte> encode(const Message& message) {
                         std::to_string(kMaxMessageBytes));
   }
   w.patchU32(8, static_cast<std::uint32_t>(out.size() - kHeaderBytes));
+  return out;
+}
+
+std::vector<std::byte> encodeRefusal(const BindingReport& report, std::uint16_t version) {
+  std::vector<std::byte> out = encode(report);
+  // the version field sits after the four magic bytes, little-endian
+  out[4] = static_cast<std::byte>(version & 0xFFu);
+  out[5] = static_cast<std::byte>(version >> 8);
   return out;
 }
 

@@ -39,7 +39,8 @@ void FramePacer::waitUntil(Clock::time_point target) {
   }
 }
 
-PaceAction FramePacer::atOutput(double t, std::span<const double> jointValues) {
+PaceAction FramePacer::atOutput(double t, std::span<const double> jointValues,
+                                std::span<const double> colour) {
   if (!started_) {
     // a run starting after 0 begins at its first frame time, nothing skipped
     next_ = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil(t * options_.fps)));
@@ -71,7 +72,7 @@ PaceAction FramePacer::atOutput(double t, std::span<const double> jointValues) {
         std::max(maxLateness_, std::chrono::duration<double>(Clock::now() - target).count());
   }
   if (link_.viewerLost()) return afterLoss();
-  if (link_.sendFrame(frameT, jointValues)) {
+  if (link_.sendFrame(frameT, jointValues, colour)) {
     if (options_.mode == PacingMode::Fast) {
       // lock-step: the viewer's reply, or its loss after the viewer timeout
       while (link_.framesInFlight() > 0 &&

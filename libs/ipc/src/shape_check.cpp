@@ -20,6 +20,12 @@ std::string plural(std::size_t n, const char* word) {
 }  // namespace
 
 std::optional<std::string> frameMismatch(const Hello& hello, const Frame& frame) {
+  const std::size_t colours = hello.colourName.empty() ? 0 : 1;
+  if (frame.colour.size() != colours) {
+    return "frame at t = " + seconds(frame.time) + " has " +
+           plural(frame.colour.size(), "colour value") + " but the hello named " +
+           plural(colours, "colour channel");
+  }
   if (frame.jointValues.size() == hello.jointNames.size()) return std::nullopt;
   return "frame at t = " + seconds(frame.time) + " has " +
          plural(frame.jointValues.size(), "joint value") + " but the hello named " +

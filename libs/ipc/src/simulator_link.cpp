@@ -32,10 +32,12 @@ SimulatorLink& SimulatorLink::operator=(SimulatorLink&& other) noexcept {
   return *this;
 }
 
-bool SimulatorLink::sendFrame(double time, std::span<const double> jointValues) {
+bool SimulatorLink::sendFrame(double time, std::span<const double> jointValues,
+                              std::span<const double> colour) {
   Impl& s = *impl_;
   s.checkOpen();
-  Frame frame{time, std::vector<double>(jointValues.begin(), jointValues.end())};
+  Frame frame{time, std::vector<double>(jointValues.begin(), jointValues.end()),
+              std::vector<double>(colour.begin(), colour.end())};
   if (auto why = frameMismatch(s.hello, frame)) throw LinkError(*why);
   if (s.lost) return false;
   while (s.inFlight.size() >= std::max<std::size_t>(1, s.options.maxFramesInFlight)) {

@@ -64,6 +64,23 @@ void ViewerLink::Impl::protocolError(const std::string& what) {
   endSession(ViewerState::Error, "protocol error from the simulator: " + what, true);
 }
 
+void ViewerLink::Impl::refuseVersion(std::uint16_t version) {
+  const std::string text = "refused a simulator speaking protocol version " +
+                           std::to_string(version) + ": this viewer speaks version " +
+                           std::to_string(kProtocolVersion);
+  BindingReport refusal{false,
+                        {"the viewer speaks protocol version " + std::to_string(kProtocolVersion) +
+                         ", the simulator version " + std::to_string(version) +
+                         ": use a simulator and viewer of the same release"},
+                        {}};
+  try {
+    (void)channel.send(encodeRefusal(refusal, version), options.byeTimeout);
+  } catch (const ChannelError&) {
+    // the session ends anyway
+  }
+  endSession(ViewerState::Error, text, false);
+}
+
 void ViewerLink::Impl::simulatorGone() {
   endSession(ViewerState::Idle,
              "the simulator of " + sessionName() + " ended without bye after " +
@@ -145,6 +162,12 @@ void ViewerLink::Impl::onFrame(const Frame& frame) {
 void ViewerLink::Impl::handle(const std::vector<std::byte>& bytes) {
   DecodeResult decoded = decode(bytes);
   if (const auto* error = std::get_if<DecodeError>(&decoded)) {
+    // a simulator of another protocol version: refused with a report it can read
+    const auto header = peekHeader(bytes);
+    if (header && header->version != kProtocolVersion &&
+        header->type == static_cast<std::uint16_t>(MessageType::Hello)) {
+      return refuseVersion(header->version);
+    }
     return protocolError(error->message);
   }
   Message message = std::get<Message>(std::move(decoded));

@@ -35,6 +35,8 @@ struct ViewerLink::Impl {
   void endSession(ViewerState state, std::string text, bool bye);
   /// a message the simulator should not have sent: error status, bye, reset
   void protocolError(const std::string& what);
+  /// a hello of another protocol version: a report the simulator can read, error status, reset
+  void refuseVersion(std::uint16_t version);
   /// the bound simulator's process is gone: idle status, reset
   void simulatorGone();
   /// the binding report for a hello: pid alive, the binder's verdict, fitted to the protocol

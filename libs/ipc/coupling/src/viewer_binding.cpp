@@ -1,8 +1,11 @@
 #include "bondsim/coupling/viewer_binding.h"
 
+#include "bondsim/bondgraph/trace_colour.h"
+
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -49,14 +52,30 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   b.hello.modelName = model.name;
   b.hello.pid = static_cast<std::int32_t>(getpid());
 
+  // the trace colour channel: one scalar input that is not a joint
+  std::optional<bondgraph::TraceColour> colour;
+  try {
+    colour = bondgraph::traceColourOf(*ipcBlock);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where + e.what());
+  }
   // joints: one scene path per input element
-  const auto inputs = elementNames(*ipcBlock, bondgraph::PortKind::SignalIn);
+  auto inputs = elementNames(*ipcBlock, bondgraph::PortKind::SignalIn);
+  if (colour) {
+    inputs.erase(std::find(inputs.begin(), inputs.end(), colour->input));
+    b.hello.colourName = ipcBlock->name + "." + colour->input;
+    b.hello.colourUnits = colour->units;
+    b.hello.colourMin = colour->min;
+    b.hello.colourMax = colour->max;
+  }
   const std::string* joints = ipcBlock->property("joints");
   b.hello.jointNames = joints ? words(*joints) : std::vector<std::string>{};
   if (b.hello.jointNames.size() != inputs.size()) {
     throw std::runtime_error(where + "property 'joints' names " +
                              std::to_string(b.hello.jointNames.size()) + " scene joints for " +
-                             std::to_string(inputs.size()) + " inputs");
+                             std::to_string(inputs.size()) + " inputs" +
+                             (colour ? " (besides the trace colour input '" + colour->input + "')"
+                                     : std::string()));
   }
   const auto& channels = compiled.channelNames();
   for (const std::string& in : inputs) {
@@ -64,6 +83,14 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
     const auto it = std::find(channels.begin(), channels.end(), name);
     if (it == channels.end()) throw std::runtime_error(where + "no channel '" + name + "'");
     b.channels.push_back(static_cast<std::size_t>(it - channels.begin()));
+  }
+  if (colour) {
+    const auto it = std::find(channels.begin(), channels.end(), b.hello.colourName);
+    if (it == channels.end()) {
+      throw std::runtime_error(where + "no channel '" + b.hello.colourName +
+                               "' for the trace colour");
+    }
+    b.colourChannel = static_cast<int>(it - channels.begin());
   }
 
   // probes: one coordinate (or the time stamp) per output element

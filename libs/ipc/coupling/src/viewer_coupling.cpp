@@ -1,5 +1,8 @@
 #include "bondsim/coupling/viewer_coupling.h"
 
+#include <array>
+#include <span>
+
 #include <algorithm>
 #include <chrono>
 #include <string>
@@ -71,7 +74,13 @@ bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
   // frame out
   joints_.clear();
   for (std::size_t c : binding_.channels) joints_.push_back(row.channels[c]);
-  if (pacer_->atOutput(row.time, joints_) == ipc::PaceAction::Stop) return false;
+  std::array<double, 1> colour{};
+  std::span<const double> colours;
+  if (binding_.colourChannel >= 0) {
+    colour[0] = row.channels[static_cast<std::size_t>(binding_.colourChannel)];
+    colours = colour;
+  }
+  if (pacer_->atOutput(row.time, joints_, colours) == ipc::PaceAction::Stop) return false;
   // the newest reply into the ipc outputs, once per reply
   const auto& reply = link_->lastReply();
   if (reply && reply->frameTime != appliedReply_) {

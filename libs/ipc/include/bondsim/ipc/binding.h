@@ -14,7 +14,8 @@ struct SceneNames {
 };
 
 /// Checks a hello's names against a scene. Errors (the binding fails): a joint or probe the
-/// scene does not have, a joint named twice. Warnings: a scene joint the hello never drives,
+/// scene does not have, a joint named twice, a trace colour channel with a bad range (not finite,
+/// min > max) or units without a channel. Warnings: a scene joint the hello never drives,
 /// a probe asked for twice. ok is true exactly when there are no errors.
 BindingReport bindToScene(const Hello& hello, const SceneNames& scene);
 

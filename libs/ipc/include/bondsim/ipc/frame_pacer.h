@@ -29,8 +29,10 @@ class FramePacer {
   /// time (within 1e-9 relative), sends that frame, after waiting for its wall-clock moment
   /// (realtime) and then waiting for its reply (fast). Frame times stepped over are skipped.
   /// Any time, it takes the replies that have come. Stop once the viewer is lost under the stop
-  /// policy.
-  PaceAction atOutput(double t, std::span<const double> jointValues);
+  /// policy. `colour` is the trace colour value sent with the frame (see
+  /// SimulatorLink::sendFrame).
+  PaceAction atOutput(double t, std::span<const double> jointValues,
+                      std::span<const double> colour = {});
 
   /// The time of the next frame to send, exactly k / fps, s.
   double nextFrameTime() const;

@@ -11,8 +11,9 @@ namespace bondsim::ipc {
 
 /// First four bytes of every message: 'B' 'S' 'I' 'M' (0x4D495342 read little-endian).
 inline constexpr std::uint32_t kProtocolMagic = 0x4D495342u;
-/// The protocol version this build writes and the only one it reads.
-inline constexpr std::uint16_t kProtocolVersion = 1;
+/// The protocol version this build writes and the only one it reads (2: the hello names a trace
+/// colour channel and frames carry its value).
+inline constexpr std::uint16_t kProtocolVersion = 2;
 /// Size of the fixed header (magic, version, type, payload length), bytes.
 inline constexpr std::size_t kHeaderBytes = 12;
 /// Longest string (model, joint, probe name, error text), bytes of UTF-8.
@@ -37,6 +38,10 @@ struct Hello {
   std::int32_t pid = 0;                 ///< the simulator's process id, for dead-peer checks
   std::vector<std::string> jointNames;  ///< scene joint paths, in the order of Frame values
   std::vector<std::string> probeNames;  ///< probes wanted, in the order of Reply points
+  std::string colourName;   ///< the trace colour channel (e.g. "Pipe.err"); "" when frames carry none
+  std::string colourUnits;  ///< its units as text (e.g. "m"); may be empty
+  double colourMin = 0.0;   ///< colour map range, channel units; colourMin == colourMax: the values seen
+  double colourMax = 0.0;   ///< upper end of the colour map range, channel units
   /// field-wise equality
   bool operator==(const Hello&) const = default;
 };
@@ -54,6 +59,7 @@ struct BindingReport {
 struct Frame {
   double time = 0.0;                ///< simulated time, s
   std::vector<double> jointValues;  ///< one per hello joint, rad or m by joint kind
+  std::vector<double> colour;       ///< the trace colour value (hello colourName's units): one or none
   /// field-wise equality
   bool operator==(const Frame&) const = default;
 };

@@ -58,8 +58,11 @@ class SimulatorLink {
 
   /// Sends the joint values at time `time` (s), one per hello joint. If maxFramesInFlight are
   /// unanswered it first waits for the oldest reply. False if the viewer is lost. Throws
-  /// LinkError if the value count differs from the hello's joints or the link is closed.
-  bool sendFrame(double time, std::span<const double> jointValues);
+  /// LinkError if the value count differs from the hello's joints, `colour` (the trace colour
+  /// value, in the hello colour channel's units) is not one value with a colour channel and none
+  /// without, or the link is closed.
+  bool sendFrame(double time, std::span<const double> jointValues,
+                 std::span<const double> colour = {});
 
   /// Waits up to `timeout` for the next reply (0 = just look). Declares the viewer lost once
   /// the oldest unanswered frame is viewerTimeout old.

@@ -21,11 +21,12 @@ struct ViewerBinding {
   ipc::Hello hello;                   ///< model name, joint paths, probe paths
   std::vector<std::size_t> channels;  ///< per joint: its index among the model's channels
   std::vector<ProbeSource> probes;    ///< per ipc output element
+  int colourChannel = -1;  ///< the trace colour input's index among the channels; -1: none
 };
 
-/// Reads the `joints` and `probes` properties of the model's top-level ipc
+/// Reads the `joints`, `probes` and `trace-colour` properties of the model's top-level ipc
 /// block; throws std::runtime_error naming the block when they are missing or
-/// do not match its ports (see docs/modelling-semantics.md).
+/// do not match its ports or channels (see docs/modelling-semantics.md).
 ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledModel& compiled);
 
 }  // namespace bondsim::coupling
