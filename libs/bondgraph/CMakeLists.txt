@@ -19,4 +19,5 @@ bondsim_add_library(bondgraph
     src/model_compare.cpp
     src/library.cpp
     src/reference_check.cpp
+    src/trace_colour.cpp
   PRIVATE_DEPS bondsim::expr bondsim::files pugixml::pugixml)

@@ -102,6 +102,12 @@ const Malformed kCases[] = {
      "unknown element <wire> inside <document>"},
     {"malformed_unknown_port.bgm", 6, "<bond from=\"U.q\" to=\"C1.p\">",
      "component 'U' has no port 'q' (its ports: p)"},
+    {"malformed_trace_colour.bgm", 8, "<property name=\"trace-colour\">",
+     "property 'trace-colour' names 'er', which is not a scalar input of ipc block 'Pipe' (it has "
+     "'X', 'err')"},
+    {"malformed_trace_range.bgm", 10, "<property name=\"trace-range\">",
+     "property 'trace-range' is '0,05 0,1': write two numbers MIN MAX with MIN < MAX, e.g. '0 "
+     "0.05'"},
     {"malformed_unknown_property.bgm", 6, "<property name=\"m\">",
      "a 'C' has no property 'm' (it has 'e', 'q0', 'rtol', 'atol', 'e_start', 'f_start')"},
     {"malformed_version.bgm", 2, "<bondgraph name=\"future\">",

@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <optional>
 
+#include <stdexcept>
+
 #include "bondsim/bondgraph/end_point_text.h"
+#include "bondsim/bondgraph/trace_colour.h"
 #include "element_readers.h"
 
 namespace bondsim::bondgraph::detail {
@@ -95,6 +98,21 @@ void checkSigns(const XmlSource& source, pugi::xml_node node, const Component& c
   }
 }
 
+// the ipc block's trace colour channel, reported at the property its message names first
+void checkTraceColour(const XmlSource& source, const std::vector<pugi::xml_node>& nodes,
+                      const Component& c) {
+  try {
+    (void)traceColourOf(c);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();  // "property 'NAME' ..."
+    const std::size_t open = what.find('\'');
+    const std::string name = what.substr(open + 1, what.find('\'', open + 1) - open - 1);
+    for (pugi::xml_node node : nodes) {
+      if (node.attribute("name").as_string() == name) source.fail(node, what);
+    }
+  }
+}
+
 void readProperties(const XmlSource& source, const std::vector<pugi::xml_node>& nodes,
                     Component& c) {
   const std::vector<std::string> allowed = allowedProperties(c);
@@ -121,6 +139,7 @@ void readProperties(const XmlSource& source, const std::vector<pugi::xml_node>& 
   if (c.kind == ElementKind::R && c.property("e") != nullptr && c.property("f") != nullptr) {
     source.fail(nodes.back(), "an 'R' takes 'e' or 'f', not both");
   }
+  if (c.kind == ElementKind::Ipc) checkTraceColour(source, nodes, c);
 }
 
 }  // namespace

@@ -96,7 +96,8 @@ std::vector<PortSpec> fixedPorts(ElementKind kind) {
 
 bool isTextProperty(std::string_view name) {
   return name == "signs" || name == "title" || name == "joints" || name == "probes" ||
-         name == "error-control";
+         name == "error-control" || name == "trace-colour" || name == "trace-units" ||
+         name == "trace-range";
 }
 
 std::vector<std::string> startPropertyNames(ElementKind kind) {
@@ -151,7 +152,7 @@ std::vector<std::string> propertyNames(ElementKind kind) {
     case ElementKind::XYPlot:
       return {"title"};
     case ElementKind::Ipc:
-      return {"joints", "probes"};
+      return {"joints", "probes", "trace-colour", "trace-units", "trace-range"};
     default:
       return {};
   }

@@ -32,7 +32,8 @@ enum class ElementKind {
   XTPlot,          ///< display: records its inputs against time
   XYPlot,          ///< display: records input x against input y
   Ipc,             ///< pipe block: inputs go to the viewer as joint values (`joints`: their
-                   ///< scene paths), outputs hold the viewer's probe replies (`probes`)
+                   ///< scene paths), outputs hold the viewer's probe replies (`probes`); one
+                   ///< input may colour the viewer's trace instead (`trace-colour`)
   // hierarchy
   Word,  ///< word model: named ports over a document of its own
 };
