@@ -14,7 +14,10 @@ bondsim_add_library(render
     src/video_file_sync.cpp
     src/video_font.cpp
     src/video_overlay.cpp
+    src/colour_scale.cpp
+    src/colour_bar.cpp
     src/probe_trace.cpp
+    src/follow_camera.cpp
     src/scene_recorder.cpp
   PUBLIC_DEPS ${VTK_LIBRARIES}
   PRIVATE_DEPS bondsim::scene bondsim::files PkgConfig::FFMPEG Threads::Threads)

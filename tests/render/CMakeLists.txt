@@ -1,3 +1,9 @@
+# the follow camera's motion (no display: no rendering)
+bondsim_add_gtest(render_follow_test
+  SOURCES follow_camera_test.cpp
+  LIBS bondsim::render
+  LABELS unit)
+
 bondsim_add_gui_gtest(render_offscreen_test
   SOURCES offscreen_renderer_test.cpp rgb_image_test.cpp
   LIBS bondsim::render
@@ -33,7 +39,7 @@ bondsim_add_gui_gtest(render_video_scene_test
 
 # the recording side of the viewer: probe trace and scene recorder, rendered under a display
 bondsim_add_gui_gtest(render_recorder_test
-  SOURCES probe_trace_test.cpp scene_recorder_test.cpp
+  SOURCES probe_trace_test.cpp scene_recorder_test.cpp colour_trace_test.cpp
   LIBS bondsim_video_probe bondsim::scene
   LABELS render)
 

@@ -43,6 +43,16 @@ SceneRecorder::SceneRecorder(const scene::SceneInstance& scene, const scene::Kin
   impl_->actors.addTo(impl_->off.renderer());
   trace_.addTo(impl_->off.renderer());
   trace_.setVisible(overlays_.traceProbe >= 0);
+  bar_.setViewHeight(height);
+  bar_.addTo(impl_->off.renderer());
+  setColourScale(overlays_.colour);
+}
+
+void SceneRecorder::setColourScale(const std::optional<ColourScale>& scale) {
+  overlays_.colour = scale;
+  trace_.setColourScale(scale);
+  if (scale) bar_.setScale(*scale);
+  bar_.setVisible(scale.has_value() && overlays_.traceProbe >= 0);
 }
 
 SceneRecorder::~SceneRecorder() = default;
@@ -74,11 +84,17 @@ int SceneRecorder::height() const {
   return impl_->off.height();
 }
 
-void SceneRecorder::pose(const scene::Kinematics& kinematics) {
+void SceneRecorder::pose(const scene::Kinematics& kinematics, std::optional<double> colour) {
   impl_->actors.updateTransforms(kinematics);
   if (overlays_.traceProbe >= 0) {
     const scene::Vec3 p = kinematics.probeWorld(static_cast<std::size_t>(overlays_.traceProbe));
-    trace_.addPoint({p.x, p.y, p.z});
+    if (colour && overlays_.colour) {
+      trace_.addPoint({p.x, p.y, p.z}, *colour);
+      const auto [lo, hi] = trace_.colourRange();
+      bar_.setRange(lo, hi);
+    } else {
+      trace_.addPoint({p.x, p.y, p.z});
+    }
   }
 }
 
@@ -104,20 +120,21 @@ void SceneRecorder::open(const std::filesystem::path& file, int fps,
   video_.open(file, width(), height(), fps, settings);
 }
 
-void SceneRecorder::record(const scene::Kinematics& kinematics, double time) {
-  pose(kinematics);
+void SceneRecorder::record(const scene::Kinematics& kinematics, double time,
+                           std::optional<double> colour) {
+  pose(kinematics, colour);
   video_.addFrame(render(time));
 }
 
 void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage frame,
-                                   double time) {
+                                   double time, std::optional<double> colour) {
   if (frame.width() != width() || frame.height() != height()) {
     throw std::invalid_argument("SceneRecorder: a " + std::to_string(frame.width()) + "x" +
                                 std::to_string(frame.height()) + " frame cannot go into a " +
                                 std::to_string(width()) + "x" + std::to_string(height()) +
                                 " video");
   }
-  pose(kinematics);
+  pose(kinematics, colour);
   if (overlays_.timeStamp) stampTime(frame, time);
   video_.addFrame(std::move(frame));
 }

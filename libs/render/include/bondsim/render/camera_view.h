@@ -1,7 +1,9 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 class vtkRenderer;
 
@@ -19,5 +21,11 @@ std::optional<CameraView> parseCameraView(std::string_view text);
 
 /// Points the renderer's camera at all visible actors from the given viewpoint.
 void applyCameraView(vtkRenderer* renderer, CameraView view);
+
+/// `--camera fit`: the iso viewpoint fitted to `points` (world, m; e.g. a probe trace) with a
+/// margin, at least `minExtent` m across; with fewer than two points, to all visible actors (the
+/// arena) as applyCameraView(Iso) does.
+void fitCamera(vtkRenderer* renderer, const std::vector<std::array<double, 3>>& points,
+               double minExtent = 0.5);
 
 }  // namespace bondsim::render
