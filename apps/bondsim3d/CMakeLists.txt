@@ -2,7 +2,9 @@
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 add_library(bondsim3d_app STATIC
+  src/camera_rig.cpp
   src/command_line.cpp
+  src/follow_target.cpp
   src/frame_gate.cpp
   src/headless.cpp
   src/insert_choices.cpp
@@ -13,6 +15,7 @@ add_library(bondsim3d_app STATIC
   src/main_window.cpp
   src/main_window_controls.cpp
   src/main_window_files.cpp
+  src/main_window_follow.cpp
   src/main_window_video.cpp
   src/viewer_palette.cpp
   src/video_dialog.cpp

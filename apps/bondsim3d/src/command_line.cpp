@@ -140,9 +140,24 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
       }
     } else if (a == "--camera") {
       if (auto err = value(out.camera)) return err;
-      if (!render::parseCameraView(out.camera)) {
-        return "--camera expects iso, top or front, got '" + out.camera + "'";
+      const bool follow = out.camera.rfind("follow:", 0) == 0 && out.camera.size() > 7;
+      if (!render::parseCameraView(out.camera) && out.camera != "fit" && !follow) {
+        return "--camera expects iso, top, front, fit or follow:PATH, got '" + out.camera + "'";
       }
+    } else if (a == "--follow-distance" || a == "--follow-elevation") {
+      std::string text;
+      if (auto err = value(text)) return err;
+      double v = 0.0;
+      const auto [p, e] = std::from_chars(text.data(), text.data() + text.size(), v);
+      const bool distance = a == "--follow-distance";
+      const bool ok = e == std::errc() && p == text.data() + text.size() && std::isfinite(v) &&
+                      (distance ? v > 0.0 : std::abs(v) <= 89.0);
+      if (!ok) {
+        return a + (distance ? " expects a positive number of metres, got '"
+                             : " expects degrees from -89 to 89, got '") +
+               text + "'";
+      }
+      (distance ? out.followDistance : out.followElevation) = v;
     } else if (a == "--zoom") {
       std::string text;
       if (auto err = value(text)) return err;
@@ -201,6 +216,10 @@ std::string usageText() {
          "  --show-xml                   start on the XML Output tab\n"
          "  --size WxH                   image size in pixels (default 800x600)\n"
          "  --camera iso|top|front       viewpoint for the screenshot (default iso)\n"
+         "  --camera fit                 frame the probe trace so far (else the whole scene)\n"
+         "  --camera follow:PATH         keep probe or element PATH centred (damped per frame)\n"
+         "  --follow-distance M          follow camera's distance to PATH, m (default 1)\n"
+         "  --follow-elevation DEG       follow camera's elevation, degrees (default 35)\n"
          "  --zoom F                     zoom the fitted camera by F (default 1)\n"
          "  --version                    print the version and exit\n"
          "  --help                       print this help and exit\n\n"

@@ -14,7 +14,9 @@ struct CommandLine {
   std::string windowScreenshot;    ///< --window-screenshot FILE: grab the whole window and exit
   int width = 800;                 ///< --size WxH: image width, px
   int height = 600;                ///< --size WxH: image height, px
-  std::string camera = "iso";      ///< --camera iso|top|front
+  std::string camera = "iso";      ///< --camera iso|top|front|fit|follow:PATH
+  double followDistance = 1.0;     ///< --follow-distance M: follow camera to target, m
+  double followElevation = 35.0;   ///< --follow-elevation DEG: follow camera elevation, degrees
   double zoom = 1.0;               ///< --zoom F: camera zoom factor after fitting the view (> 0)
   bool sample = false;             ///< --sample: open the built-in sample scene
   std::map<std::string, double> jointValues;  ///< --set PATH=VALUE: joint values (rad or m)

@@ -10,6 +10,7 @@
 
 #include "bondsim/render/offscreen_renderer.h"
 #include "bondsim/render/scene_actors.h"
+#include "camera_rig.h"
 #include "live_scene.h"
 #include "main_window.h"
 #include "sample_scene.h"
@@ -41,8 +42,7 @@ int runHeadless(const CommandLine& options) {
       render::OffscreenRenderer off(options.width, options.height);
       off.renderer()->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
       actors.addTo(off.renderer());
-      render::applyCameraView(off.renderer(), *render::parseCameraView(options.camera));
-      off.renderer()->GetActiveCamera()->Zoom(options.zoom);
+      CameraRig(options, *live).start(off.renderer(), *live);
       render::writePng(off.render(), options.screenshot);
       // the JSON owns stdout when both are asked for
       (options.printProbes ? std::cerr : std::cout)
@@ -82,9 +82,26 @@ int runWindowScreenshot(const CommandLine& options) {
     return 1;
   }
   // fit every view to its final size
+  const std::string follow = "follow:";
   for (int i = 0; i < window.documentCount(); ++i) {
     window.activateDocument(i);
-    window.activeView()->setCameraView(*render::parseCameraView(options.camera), options.zoom);
+    if (options.camera == "fit") {
+      window.activeView()->fitToTrace();
+    } else if (options.camera.rfind(follow, 0) == 0) {
+      render::FollowSettings settings;
+      settings.distance = options.followDistance;
+      settings.elevation = options.followElevation;
+      window.activeView()->setFollowSettings(settings);
+      QString error;
+      if (!window.followPath(QString::fromStdString(options.camera.substr(follow.size())),
+                             &error)) {
+        std::cerr << "bondsim3d: --camera " << options.camera << ": " << error.toStdString()
+                  << "\n";
+        return 1;
+      }
+    } else {
+      window.activeView()->setCameraView(*render::parseCameraView(options.camera), options.zoom);
+    }
   }
   QTest::qWait(300);
   const QImage image = window.grab().toImage();

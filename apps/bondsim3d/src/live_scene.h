@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bondsim/render/colour_scale.h"
 #include "bondsim/scene/geometry_types.h"
 #include "bondsim/scene/kinematics.h"
 #include "bondsim/scene/scene_instance.h"
@@ -47,11 +49,23 @@ class LiveScene {
   /// every probe's world position, in SceneInstance::probes order
   std::vector<ProbeReading> probes() const;
 
+  /// what colours the probe trace: the scale of the simulator session driving this scene (its
+  /// hello's colour channel), nullopt for one flat colour
+  void setTraceColour(const std::optional<render::ColourScale>& scale) { traceColour_ = scale; }
+  /// the trace colour scale, nullopt for none
+  const std::optional<render::ColourScale>& traceColour() const { return traceColour_; }
+  /// the scalar of the current pose (the last frame's colour value), nullopt for none
+  void setTraceValue(std::optional<double> value) { traceValue_ = value; }
+  /// the scalar of the current pose, in the scale's units
+  std::optional<double> traceValue() const { return traceValue_; }
+
  private:
   LiveScene() = default;
   std::unique_ptr<scene::SceneInstance> instance_;
   std::unique_ptr<scene::Kinematics> kinematics_;
   std::vector<int> jointFrames_;  // joint index -> frame index
+  std::optional<render::ColourScale> traceColour_;
+  std::optional<double> traceValue_;
   void finish();
 };
 

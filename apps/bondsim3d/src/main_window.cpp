@@ -133,6 +133,7 @@ void MainWindow::createMenus() {
   view->addAction(probes_->toggleViewAction());
   view->addSeparator();
   createTraceActions(view);
+  createFollowActions(view);
   view->addSeparator();
   view->addAction(tr("&Tile Windows"), mdi_, &QMdiArea::tileSubWindows);
   view->addAction(tr("&Cascade Windows"), mdi_, &QMdiArea::cascadeSubWindows);

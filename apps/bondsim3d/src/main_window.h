@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "bondsim/render/follow_camera.h"
 #include "scene_document.h"
 #include "video_recording.h"
 
@@ -87,6 +88,17 @@ class MainWindow : public QMainWindow {
   QLabel* recordingLabel() const { return recLabel_; }
   /// View > Show Probe Trace (checkable): the live views draw the traced probe's path
   QAction* showTraceAction() const { return showTrace_; }
+  /// View > Follow: "None", then every probe and element of the active scene (filled on show)
+  QMenu* followMenu() const { return followMenu_; }
+  /// View > Follow PATH in the active view (an empty path stops following); false with `error`
+  /// naming the path and some valid ones when the scene has no such probe or element
+  bool followPath(const QString& path, QString* error = nullptr);
+  /// replaces the Follow Settings dialog (given the current settings; nullopt cancels), e.g. in
+  /// tests
+  void setFollowQuestion(
+      std::function<std::optional<render::FollowSettings>(const render::FollowSettings&)> ask) {
+    askFollow_ = std::move(ask);
+  }
   /// what Start Video offers: the active view's size, the pipe's frame rate (else 20), the
   /// view's traced probe
   RecordingRequest defaultVideoRequest() const;
@@ -139,6 +151,8 @@ class MainWindow : public QMainWindow {
   QAction* endVideo_ = nullptr;
   QAction* showTrace_ = nullptr;
   QMenu* traceMenu_ = nullptr;
+  QMenu* followMenu_ = nullptr;
+  std::function<std::optional<render::FollowSettings>(const render::FollowSettings&)> askFollow_;
   std::function<std::optional<RecordingRequest>(const RecordingRequest&, const QStringList&)>
       askVideo_;
   XmlHighlighter* highlighter_ = nullptr;
@@ -152,6 +166,8 @@ class MainWindow : public QMainWindow {
   void createVideoActions(QMenu* file);
   void createTraceActions(QMenu* view);
   void fillTraceMenu();
+  void createFollowActions(QMenu* view);
+  void fillFollowMenu();
   void startVideoWithDialog();
   void showRecordingState();
   SceneView* viewOf(const SceneDocument* document) const;

@@ -86,6 +86,14 @@ bool PipeController::open(const QString& name, QString* error) {
     probes_ = hello.probeNames;
     ipc::BindingReport report = ipc::bindToScene(hello, names);
     if (report.ok) {
+      // the trace is coloured by the hello's colour channel, if it names one
+      std::optional<render::ColourScale> scale;
+      if (!hello.colourName.empty()) {
+        scale = render::ColourScale{render::colourTitle(hello.colourName, hello.colourUnits),
+                                    hello.colourMin, hello.colourMax};
+      }
+      doc->liveScene()->setTraceColour(scale);
+      doc->liveScene()->setTraceValue(std::nullopt);
       sessionFrames_ = 0;
       frameRate_ = 0;
       driven_ = doc;
@@ -111,6 +119,9 @@ bool PipeController::open(const QString& name, QString* error) {
     for (size_t i = 0; i < joints_.size() && i < frame.jointValues.size(); ++i) {
       values[joints_[i]] = frame.jointValues[i];
     }
+    doc->liveScene()->setTraceValue(frame.colour.empty()
+                                        ? std::nullopt
+                                        : std::optional<double>(frame.colour.front()));
     doc->applyJointValues(values);  // the view repaints from the event loop
     // the frame rate from the simulated time step
     if (sessionFrames_ > 0 && frame.time > lastTime_) {

@@ -4,9 +4,13 @@
 
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "bondsim/render/camera_view.h"
+#include "bondsim/render/colour_bar.h"
+#include "bondsim/render/follow_camera.h"
 #include "bondsim/render/probe_trace.h"
+#include "follow_target.h"
 
 class vtkOrientationMarkerWidget;
 
@@ -59,6 +63,21 @@ class SceneView : public QWidget {
   const render::ProbeTrace& trace() const { return trace_; }
   /// the view's size in device pixels, what a screenshot of it holds
   QSize pixelSize() const;
+  /// the colour bar of a coloured trace (shown with the trace when the scene's session names a
+  /// trace colour channel)
+  const render::ColourBar& colourBar() const { return bar_; }
+
+  /// View > Follow: keeps `target` of `scene` centred, one damped step per pose (nullopt stops;
+  /// the camera stays where it is); the camera jumps to the target first
+  void setFollowTarget(const std::optional<FollowTarget>& target, const LiveScene& scene);
+  /// the followed element; nullopt when not following
+  const std::optional<FollowTarget>& followTarget() const { return follow_; }
+  /// distance, elevation, azimuth and smoothing of the follow camera
+  void setFollowSettings(const render::FollowSettings& settings);
+  /// the follow camera's settings
+  const render::FollowSettings& followSettings() const { return followCamera_.settings(); }
+  /// View > Fit to Trace: the iso view fitted to the trace so far (the whole scene without one)
+  void fitToTrace();
 
  protected:
   /// adds the axes marker once the interactor exists
@@ -70,6 +89,11 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
   render::ProbeTrace trace_;
   int traceProbe_ = -1;
+  render::ColourBar bar_;
+  std::optional<FollowTarget> follow_;
+  render::FollowCamera followCamera_;
+  void syncColour(const LiveScene& scene);
+  void keepFollowTarget(const LiveScene& scene);
 };
 
 /// background colour of every 3D view (r, g, b in 0-1)

@@ -8,12 +8,14 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "bondsim/ipc/binding.h"
 #include "bondsim/ipc/channel_name.h"
 #include "bondsim/ipc/viewer_link.h"
 #include "bondsim/render/camera_view.h"
 #include "bondsim/render/scene_recorder.h"
+#include "camera_rig.h"
 #include "live_scene.h"
 #include "scene_view.h"
 
@@ -59,8 +61,8 @@ int runServe(const CommandLine& options) {
     render::SceneRecorder recorder(live->instance(), live->kinematics(), options.width,
                                    options.height, overlays);
     recorder.setBackground({kBackground[0], kBackground[1], kBackground[2]});
-    render::applyCameraView(recorder.renderer(), *render::parseCameraView(options.camera));
-    recorder.renderer()->GetActiveCamera()->Zoom(options.zoom);
+    CameraRig rig(options, *live);
+    rig.start(recorder.renderer(), *live);
     // the first render builds every pipeline and shader: do it before a simulator waits on it
     (void)recorder.render(0.0);
 
@@ -78,7 +80,15 @@ int runServe(const CommandLine& options) {
       joints = hello.jointNames;
       probes.clear();
       for (const auto& p : hello.probeNames) probes.push_back(live->instance().findProbe(p));
-      if (report.ok) recorder.trace().clear();  // a new run draws a new path
+      if (report.ok) {
+        recorder.trace().clear();  // a new run draws a new path, coloured as its hello says
+        std::optional<render::ColourScale> scale;
+        if (!hello.colourName.empty()) {
+          scale = render::ColourScale{render::colourTitle(hello.colourName, hello.colourUnits),
+                                      hello.colourMin, hello.colourMax};
+        }
+        recorder.setColourScale(scale);
+      }
       return report;
     };
     handlers.onFrame = [&](const ipc::Frame& frame) {
@@ -87,12 +97,12 @@ int runServe(const CommandLine& options) {
         values[joints[i]] = frame.jointValues[i];
       }
       live->applyJointValues(values);
-      if (video.isOpen()) {
-        recorder.record(live->kinematics(), frame.time);
-      } else {
-        recorder.pose(live->kinematics());
-        (void)recorder.render(frame.time);  // every frame is rendered
-      }
+      const std::optional<double> colour =
+          frame.colour.empty() ? std::nullopt : std::optional<double>(frame.colour.front());
+      recorder.pose(live->kinematics(), colour);
+      rig.frame(recorder.renderer(), *live, recorder.trace().points());
+      render::RgbImage image = recorder.render(frame.time);  // every frame is rendered
+      if (video.isOpen()) video.addFrame(std::move(image));
       ++frames;
       const std::vector<ProbeReading> all = live->probes();
       std::vector<ipc::ProbePoint> reply;

@@ -59,12 +59,13 @@ bool VideoRecording::start(SceneDocument* document, SceneView* view,
     render::RecordingOverlays overlays;
     overlays.timeStamp = request.timeStamp;
     overlays.traceProbe = request.traceProbe;
+    overlays.colour = live.traceColour();  // the driving session's trace colour channel
     auto recorder = std::make_unique<render::SceneRecorder>(
         live.instance(), live.kinematics(), request.width, request.height, overlays);
     recorder->setBackground({kBackground[0], kBackground[1], kBackground[2]});
     // a trace that follows the view's probe starts with the path the view has drawn so far
     if (request.traceProbe >= 0 && request.traceProbe == view->traceProbe()) {
-      recorder->trace().setPoints(view->trace().points());
+      recorder->trace().setPoints(view->trace().points(), view->trace().values());
     }
     render::VideoSettings settings;
     settings.preset = request.preset.toStdString();
@@ -131,7 +132,10 @@ void VideoRecording::fail(const QString& text) {
 
 void VideoRecording::onSessionStarted(SceneDocument* document) {
   if (!recorder_ || document != document_) return;
-  recorder_->trace().clear();  // a new run draws a new path
+  recorder_->trace().clear();  // a new run draws a new path, coloured as its hello says
+  if (document->liveScene() != nullptr) {
+    recorder_->setColourScale(document->liveScene()->traceColour());
+  }
   lastTime_ = 0.0;
   if (paused_) {
     paused_ = false;
@@ -168,7 +172,8 @@ void VideoRecording::onFrame(SceneDocument* document, double time) {
       if (view_ != nullptr) {
         recorder_->copyCamera(view_->vtkWidget()->renderer()->GetActiveCamera());
       }
-      recorder_->record(document->liveScene()->kinematics(), time);
+      recorder_->record(document->liveScene()->kinematics(), time,
+                        document->liveScene()->traceValue());
     }
   } catch (const std::exception& e) {
     fail(QString::fromStdString(e.what()));
@@ -205,7 +210,8 @@ bool VideoRecording::recordLiveFrame(SceneDocument* document, double time) {
       liveFrame_->height() != recorder_->height()) {
     return false;  // no paint happened (or another size): this frame is rendered offscreen
   }
-  recorder_->recordRendered(document->liveScene()->kinematics(), std::move(*liveFrame_), time);
+  recorder_->recordRendered(document->liveScene()->kinematics(), std::move(*liveFrame_), time,
+                            document->liveScene()->traceValue());
   liveFrame_.reset();
   ++liveFrames_;
   return true;
