@@ -129,6 +129,12 @@ target_compile_definitions(bondsim3d_pipe_test PRIVATE
 add_dependencies(bondsim3d_pipe_test bondsim-cli)
 
 # View > Save Screenshot; one shortcut scheme across the viewer and the modeller
+# View > Follow, Follow Settings and the live coloured trace
+bondsim_add_qtest(bondsim3d_follow_test
+  SOURCES bondsim3d_follow_test.cpp
+  LIBS bondsim3d_app
+  LABELS e2e)
+
 bondsim_add_qtest(bondsim3d_view_menu_test
   SOURCES bondsim3d_view_menu_test.cpp
   LIBS bondsim3d_app bondsim_modeller_app

@@ -96,10 +96,86 @@ TEST(Bondsim3dScreenshot, BadOptionsExitWithTwo) {
   EXPECT_EQ(runProcess(BONDSIM3D, {"--size", "12"}).exitCode, 2);
   const auto r = runProcess(BONDSIM3D, {"--camera", "side"});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.output.find("--camera expects iso, top or front, got 'side'"), std::string::npos);
+  EXPECT_NE(r.output.find("--camera expects iso, top, front, fit or follow:PATH, got 'side'"), std::string::npos);
   const auto zoom = runProcess(BONDSIM3D, {"--zoom", "0"});
   EXPECT_EQ(zoom.exitCode, 2);
   EXPECT_NE(zoom.output.find("--zoom expects a positive number, got '0'"), std::string::npos);
+}
+
+// the share of pixels that are not the background
+double covered(const bondsim::render::RgbImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) n += channelDistance(image.pixel(x, y), kBackground) > 8;
+  }
+  return static_cast<double>(n) / (image.width() * image.height());
+}
+
+const std::string kRobotino = BONDSIM_SOURCE_DIR "/models/robotino/Projects/Robotino.xml";
+
+TEST(Bondsim3dScreenshot, FollowFramesTheRobotCloserThanTheIsoView) {
+  const std::string iso = out("robotino-iso.png");
+  const std::string follow = out("robotino-follow.png");
+  const auto a = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5",
+                                        "--size", "320x240", "--screenshot", iso});
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  const auto b = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5",
+                                        "--size", "320x240", "--camera", "follow:Robotino/center",
+                                        "--follow-distance", "1", "--follow-elevation", "20",
+                                        "--screenshot", follow});
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  const auto far = readPng(iso);
+  const auto near = readPng(follow);
+  // the iso view fits the 6 m arena; the follow camera stands 1 m from the robot, which moved
+  // 1.5 m off the arena's centre, and keeps it in the middle of the picture
+  const Rgb centre = near.pixel(160, 100);
+  EXPECT_GT(channelDistance(centre, far.pixel(160, 100)), 20);
+  EXPECT_LT(std::abs(static_cast<int>(centre.r) - static_cast<int>(centre.b)), 30)
+      << "the robot's grey parts, not the floor";
+  // a robot a few dozen pixels wide in the arena view fills much of the follow view
+  EXPECT_GT(covered(near), 0.9);  // the floor fills the rest, none of the background shows
+}
+
+TEST(Bondsim3dScreenshot, FitFramesTheArenaWithoutATrace) {
+  const std::string fit = out("robotino-fit.png");
+  const std::string iso = out("robotino-iso2.png");
+  const auto a = runProcess(BONDSIM3D, {"--project", kRobotino, "--size", "320x240", "--camera",
+                                        "fit", "--screenshot", fit});
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  const auto b = runProcess(BONDSIM3D, {"--project", kRobotino, "--size", "320x240", "--camera",
+                                        "iso", "--screenshot", iso});
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  // no trace yet: fit is the whole arena seen as iso does
+  const auto f = readPng(fit);
+  const auto i = readPng(iso);
+  long diff = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) diff += channelDistance(f.pixel(x, y), i.pixel(x, y)) > 10;
+  }
+  EXPECT_LT(diff, 50);
+  EXPECT_GT(covered(f), 0.2);
+}
+
+TEST(Bondsim3dScreenshot, ABadFollowPathIsNamedWithValidOnes) {
+  const std::string png = out("robotino-bad-follow.png");
+  const auto r = runProcess(BONDSIM3D, {"--project", kRobotino, "--camera", "follow:Robotino/centre",
+                                        "--screenshot", png});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("bondsim3d: --camera follow:Robotino/centre: " + kRobotino +
+                          " has no probe or element 'Robotino/centre' (try 'Robotino/center', "),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(png));
+  const auto bad = runProcess(BONDSIM3D, {"--camera", "follow:", "--screenshot", png});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.output.find("--camera expects iso, top, front, fit or follow:PATH, got 'follow:'"),
+            std::string::npos)
+      << bad.output;
+  const auto elevation = runProcess(BONDSIM3D, {"--follow-elevation", "95", "--screenshot", png});
+  EXPECT_EQ(elevation.exitCode, 2);
+  EXPECT_NE(elevation.output.find("--follow-elevation expects degrees from -89 to 89, got '95'"),
+            std::string::npos)
+      << elevation.output;
 }
 
 }  // namespace

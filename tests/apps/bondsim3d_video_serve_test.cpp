@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -80,6 +81,94 @@ TEST(Bondsim3dVideoServe, AProbeTheSceneLacksIsAnError) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(kOut + "/none.mp4"));
+}
+
+// the circle model with its angle (0 to 2 rad) as the ipc block's trace colour channel
+std::string colouredModel(const std::string& name, const std::string& colourInput) {
+  std::string source = readText(model(name));
+  source.replace(source.find("<port name=\"b\" kind=\"out\" side=\"right\" offset=\"0.7\"/>"),
+                 55,
+                 "<port name=\"b\" kind=\"out\" side=\"right\" offset=\"0.7\"/>\n"
+                 "      <port name=\"c\" kind=\"out\" side=\"right\" offset=\"0.9\"/>");
+  source.replace(source.find("<port name=\"tx\""), 0,
+                 "<port name=\"c\" kind=\"in\" side=\"bottom\" offset=\"0.5\"/>\n      ");
+  source.replace(source.find("    </component>\n    <component name=\"Back\""), 0,
+                 "      <property name=\"trace-colour\" value=\"" + colourInput +
+                     "\"/>\n      <property name=\"trace-units\" value=\"rad\"/>\n");
+  source.replace(source.find("  </document>"), 0, "    <signal from=\"Split.c\" to=\"Pipe.c\"/>\n");
+  const std::string file = kOut + "/" + name + "-coloured.bgm";
+  std::ofstream(file) << source;
+  return file;
+}
+
+TEST(Bondsim3dVideoServe, FollowsTheCartAndColoursItsPathByTheChannel) {
+  const std::string name = "vcolour-" + std::to_string(getpid());
+  const std::string mp4 = kOut + "/" + name + ".mp4";
+  const std::string log = kOut + "/" + name + ".log";
+  std::filesystem::create_directories(kOut);
+  const int viewer = startProcess(
+      BONDSIM3D,
+      {"--serve", name, "--sessions", "1", "--record", mp4, "--size", "320x240", "--trace",
+       "TraceCart/center", "--camera", "follow:TraceCart/center", "--follow-distance", "3",
+       "--follow-elevation", "60", kScene},
+      log);
+  const auto r = runProcess(BONDSIM_CLI, {"run", colouredModel(name, "c"), "--connect", name,
+                                          "--pace", "fast", "--viewer-timeout", "60", "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(waitProcessFor(viewer, 60), 0) << readText(log);
+  const auto last = vt::decodeFrame(mp4, 40);
+  // the path in the map's colours: purple where the angle was about 1 rad, orange near the cart
+  // (2 rad); the follow camera shows only the last part of the circle
+  int purple = 0;
+  int orange = 0;
+  long cartX = 0;
+  long cartY = 0;
+  int cart = 0;
+  for (int y = 0; y < last.height(); ++y) {
+    for (int x = 0; x < 260; ++x) {  // left of the colour bar and its panel
+      const auto c = last.pixel(x, y);
+      purple += (c.r > 90 && c.b > 110 && c.g < 70) ? 1 : 0;
+      orange += (c.r > 200 && c.g > 100 && c.g < 190 && c.b < 110) ? 1 : 0;
+      if (c.b > 130 && c.r < 100 && c.g > 90 && c.g < 160) {  // the steel blue cart
+        cartX += x;
+        cartY += y;
+        ++cart;
+      }
+    }
+  }
+  EXPECT_GT(purple, 20) << "no middle value colour on the path";
+  EXPECT_GT(orange, 20) << "no high value colour on the path";
+  // the colour bar at the right edge: dark blue at its bottom, orange at its top
+  const auto bottom = last.pixel(303, 188);
+  const auto top = last.pixel(303, 52);
+  EXPECT_GT(bottom.b, bottom.r) << int(bottom.r) << " " << int(bottom.g) << " " << int(bottom.b);
+  EXPECT_GT(top.r, top.b) << int(top.r) << " " << int(top.g) << " " << int(top.b);
+  // the follow camera keeps the cart (1 m/s on its circle) near the middle: its lag of 4
+  // frames is 0.2 m at 3 m, about 30 px
+  ASSERT_GT(cart, 50) << "the cart is not in the picture";
+  EXPECT_LT(std::hypot(cartX / double(cart) - 160.0, cartY / double(cart) - 120.0), 50.0);
+}
+
+TEST(Bondsim3dVideoServe, AMisspeltColourChannelIsRefusedNamingIt) {
+  const std::string name = "vcolour-bad-" + std::to_string(getpid());
+  const auto r = runProcess(BONDSIM_CLI, {"run", colouredModel(name, "cc"), "--quiet"});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("<property name=\"trace-colour\">: property 'trace-colour' names "
+                          "'cc', which is not a scalar input of ipc block 'Pipe' (it has 'x', "
+                          "'y', 'theta', 'c')"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Bondsim3dVideoServe, ABadFollowPathIsAnError) {
+  const auto r = runProcess(BONDSIM3D, {"--serve", "vserve-follow", "--camera",
+                                        "follow:TraceCart/tail", kScene});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("--camera follow:TraceCart/tail: " + kScene +
+                          " has no probe or element 'TraceCart/tail' (try 'TraceCart/center', "
+                          "'TraceCart/nose', 'TraceCart', "),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace
