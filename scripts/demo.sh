@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The BondSim demo: the FESTO Robotino follows the three-petal rose of the paper
-# (`--model robotino`, the default), or the three-joint arm of models/arm3 draws
+# (`--model robotino`, the default; the video follows the robot and colours its path by the
+# tracking error), or the three-joint arm of models/arm3 draws
 # its quintic move (`--model arm3`).
 # Installs what is missing, builds the two programs it runs (the `release`
 # preset, through ccache), prints the time of each phase, starts the viewer with
@@ -80,7 +81,10 @@ if [[ $name == robotino ]]; then
   run_args=(run "$model" --t-end "$t_end" --output-interval 0.02 --max-step 0.02 --rtol 1e-6
     --atol 1e-6 --suppress-alg --connect "$channel" --fps 20 --out "$out/robotino.csv"
     --plot "$out/robotino_path.png" --plot-xy Xref:Yref,Xc:Yc --plot-size 900x900)
-  record_args=(--size 1280x720 --camera iso --zoom 1.8 --time-stamp --trace Robotino/center)
+  # the follow camera, low and close enough to see the wheels and rollers turn; the trace is
+  # coloured by the tracking error |e| (the ipc block's trace colour channel) with a colour bar
+  record_args=(--size 1280x720 --camera follow:Robotino/center --follow-distance 1.2
+    --follow-elevation 6 --time-stamp --trace Robotino/center)
 else
   project=$root/models/arm3/Projects/Arm3.xml
   model=$root/models/arm3/arm3.bgm

@@ -96,7 +96,8 @@ TEST(Bondsim3dScreenshot, BadOptionsExitWithTwo) {
   EXPECT_EQ(runProcess(BONDSIM3D, {"--size", "12"}).exitCode, 2);
   const auto r = runProcess(BONDSIM3D, {"--camera", "side"});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.output.find("--camera expects iso, top, front, fit or follow:PATH, got 'side'"), std::string::npos);
+  EXPECT_NE(r.output.find("--camera expects iso, top, front, fit or follow:PATH, got 'side'"),
+            std::string::npos);
   const auto zoom = runProcess(BONDSIM3D, {"--zoom", "0"});
   EXPECT_EQ(zoom.exitCode, 2);
   EXPECT_NE(zoom.output.find("--zoom expects a positive number, got '0'"), std::string::npos);
@@ -106,7 +107,8 @@ TEST(Bondsim3dScreenshot, BadOptionsExitWithTwo) {
 double covered(const bondsim::render::RgbImage& image) {
   int n = 0;
   for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) n += channelDistance(image.pixel(x, y), kBackground) > 8;
+    for (int x = 0; x < image.width(); ++x)
+      n += channelDistance(image.pixel(x, y), kBackground) > 8;
   }
   return static_cast<double>(n) / (image.width() * image.height());
 }
@@ -116,13 +118,13 @@ const std::string kRobotino = BONDSIM_SOURCE_DIR "/models/robotino/Projects/Robo
 TEST(Bondsim3dScreenshot, FollowFramesTheRobotCloserThanTheIsoView) {
   const std::string iso = out("robotino-iso.png");
   const std::string follow = out("robotino-follow.png");
-  const auto a = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5",
-                                        "--size", "320x240", "--screenshot", iso});
+  const auto a = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5", "--size",
+                                        "320x240", "--screenshot", iso});
   ASSERT_EQ(a.exitCode, 0) << a.output;
-  const auto b = runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5",
-                                        "--size", "320x240", "--camera", "follow:Robotino/center",
-                                        "--follow-distance", "1", "--follow-elevation", "20",
-                                        "--screenshot", follow});
+  const auto b =
+      runProcess(BONDSIM3D, {"--project", kRobotino, "--set", "Robotino/X=1.5", "--size", "320x240",
+                             "--camera", "follow:Robotino/center", "--follow-distance", "1",
+                             "--follow-elevation", "20", "--screenshot", follow});
   ASSERT_EQ(b.exitCode, 0) << b.output;
   const auto far = readPng(iso);
   const auto near = readPng(follow);
@@ -158,8 +160,8 @@ TEST(Bondsim3dScreenshot, FitFramesTheArenaWithoutATrace) {
 
 TEST(Bondsim3dScreenshot, ABadFollowPathIsNamedWithValidOnes) {
   const std::string png = out("robotino-bad-follow.png");
-  const auto r = runProcess(BONDSIM3D, {"--project", kRobotino, "--camera", "follow:Robotino/centre",
-                                        "--screenshot", png});
+  const auto r = runProcess(BONDSIM3D, {"--project", kRobotino, "--camera",
+                                        "follow:Robotino/centre", "--screenshot", png});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("bondsim3d: --camera follow:Robotino/centre: " + kRobotino +
                           " has no probe or element 'Robotino/centre' (try 'Robotino/center', "),

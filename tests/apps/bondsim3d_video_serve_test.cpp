@@ -86,8 +86,7 @@ TEST(Bondsim3dVideoServe, AProbeTheSceneLacksIsAnError) {
 // the circle model with its angle (0 to 2 rad) as the ipc block's trace colour channel
 std::string colouredModel(const std::string& name, const std::string& colourInput) {
   std::string source = readText(model(name));
-  source.replace(source.find("<port name=\"b\" kind=\"out\" side=\"right\" offset=\"0.7\"/>"),
-                 55,
+  source.replace(source.find("<port name=\"b\" kind=\"out\" side=\"right\" offset=\"0.7\"/>"), 55,
                  "<port name=\"b\" kind=\"out\" side=\"right\" offset=\"0.7\"/>\n"
                  "      <port name=\"c\" kind=\"out\" side=\"right\" offset=\"0.9\"/>");
   source.replace(source.find("<port name=\"tx\""), 0,
@@ -106,12 +105,12 @@ TEST(Bondsim3dVideoServe, FollowsTheCartAndColoursItsPathByTheChannel) {
   const std::string mp4 = kOut + "/" + name + ".mp4";
   const std::string log = kOut + "/" + name + ".log";
   std::filesystem::create_directories(kOut);
-  const int viewer = startProcess(
-      BONDSIM3D,
-      {"--serve", name, "--sessions", "1", "--record", mp4, "--size", "320x240", "--trace",
-       "TraceCart/center", "--camera", "follow:TraceCart/center", "--follow-distance", "3",
-       "--follow-elevation", "60", kScene},
-      log);
+  const int viewer =
+      startProcess(BONDSIM3D,
+                   {"--serve", name, "--sessions", "1", "--record", mp4, "--size", "320x240",
+                    "--trace", "TraceCart/center", "--camera", "follow:TraceCart/center",
+                    "--follow-distance", "3", "--follow-elevation", "60", kScene},
+                   log);
   const auto r = runProcess(BONDSIM_CLI, {"run", colouredModel(name, "c"), "--connect", name,
                                           "--pace", "fast", "--viewer-timeout", "60", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -161,8 +160,8 @@ TEST(Bondsim3dVideoServe, AMisspeltColourChannelIsRefusedNamingIt) {
 }
 
 TEST(Bondsim3dVideoServe, ABadFollowPathIsAnError) {
-  const auto r = runProcess(BONDSIM3D, {"--serve", "vserve-follow", "--camera",
-                                        "follow:TraceCart/tail", kScene});
+  const auto r = runProcess(
+      BONDSIM3D, {"--serve", "vserve-follow", "--camera", "follow:TraceCart/tail", kScene});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("--camera follow:TraceCart/tail: " + kScene +
                           " has no probe or element 'TraceCart/tail' (try 'TraceCart/center', "

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   const std::filesystem::path folder = argv[1];
   std::filesystem::create_directories(folder);
   const std::vector<std::pair<std::string, ipc::Message>> seeds = {
-      {"hello", ipc::Hello{"robotino", 4242, {"base/wheel1", "base/wheel2"}, {"tip"}, "", "", 0.0, 0.0}},
+      {"hello",
+       ipc::Hello{"robotino", 4242, {"base/wheel1", "base/wheel2"}, {"tip"}, "", "", 0.0, 0.0}},
       {"hello_empty", ipc::Hello{"", 1, {}, {}, "", "", 0.0, 0.0}},
       {"binding_ok", ipc::BindingReport{true, {}, {"joint arm/j3 is not driven"}}},
       {"binding_refused", ipc::BindingReport{false, {"unknown joint a/b", "unknown probe p"}, {}}},

@@ -10,8 +10,9 @@ namespace bondsim::ipc {
 namespace {
 
 std::vector<Message> seeds() {
-  return {Hello{"robotino", 99, {"a/b", "c"}, {"p"}, "", "", 0.0, 0.0}, BindingReport{true, {"e1"}, {"w1", "w2"}},
-          Frame{3.25, {1.0, 2.0, 3.0}, {}}, Reply{3.25, {{1.0, 2.0, 3.0}}}, Bye{}};
+  return {Hello{"robotino", 99, {"a/b", "c"}, {"p"}, "", "", 0.0, 0.0},
+          BindingReport{true, {"e1"}, {"w1", "w2"}}, Frame{3.25, {1.0, 2.0, 3.0}, {}},
+          Reply{3.25, {{1.0, 2.0, 3.0}}}, Bye{}};
 }
 
 TEST(CodecFuzz, TenThousandBadFramesNeverCrash) {

@@ -38,11 +38,11 @@ std::vector<std::byte> smallFrame() {
 
 TEST(Codec, FrameHasTheDocumentedLittleEndianLayout) {
   const auto expected = bytesOf({'B',  'S',  'I',  'M',  0x02, 0x00, 0x03, 0x00, 0x18, 0x00, 0x00,
-                                 0x00,                                              // header
-                                 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xF0, 0x3F,    // time 1.0
-                                 0x01, 0x00, 0x00, 0x00,                            // one value
-                                 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x40,    // 2.0
-                                 0x00, 0x00, 0x00, 0x00});  // no colour value
+                                 0x00,                                            // header
+                                 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xF0, 0x3F,  // time 1.0
+                                 0x01, 0x00, 0x00, 0x00,                          // one value
+                                 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x40,  // 2.0
+                                 0x00, 0x00, 0x00, 0x00});                        // no colour value
   EXPECT_EQ(smallFrame(), expected);
 }
 
@@ -55,12 +55,15 @@ TEST(Codec, HelloHasTheDocumentedLittleEndianLayout) {
                                  0x01, 0x00, 0x00, 0x00, 0x01, 0x00, 'a',  // one joint
                                  0x00, 0x00, 0x00, 0x00,                   // no probes
                                  0x00, 0x00, 0x00, 0x00,                   // no colour channel
-                                 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // range 0, 0
+                                 0,    0,    0,    0,    0,    0,    0,    0,    0,  0,    0,
+                                 0,    0,    0,    0,    0});  // range 0, 0
   EXPECT_EQ(encode(hello), expected);
 }
 
 TEST(Codec, EveryMessageTypeRoundTrips) {
-  const Hello hello{"robotino", 4242, {"base/wheel0", "base/wheel1", "arm/lift"}, {"tcp", "cam"}, "", "", 0.0, 0.0};
+  const Hello hello{
+      "robotino", 4242, {"base/wheel0", "base/wheel1", "arm/lift"}, {"tcp", "cam"}, "", "",
+      0.0,        0.0};
   const BindingReport report{false, {"unknown joint 'base/wheel9'"}, {"joint 'x' is never driven"}};
   const Frame frame{12.5, {0.0, -1.5, std::numeric_limits<double>::max(), 1e-310}, {}};
   const Reply reply{12.5, {{1.0, 2.0, 3.0}, {-0.25, 0.0, 1e9}}};

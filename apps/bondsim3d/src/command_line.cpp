@@ -153,8 +153,9 @@ std::optional<std::string> parseCommandLine(const std::vector<std::string>& args
       const bool ok = e == std::errc() && p == text.data() + text.size() && std::isfinite(v) &&
                       (distance ? v > 0.0 : std::abs(v) <= 89.0);
       if (!ok) {
-        return a + (distance ? " expects a positive number of metres, got '"
-                             : " expects degrees from -89 to 89, got '") +
+        return a +
+               (distance ? " expects a positive number of metres, got '"
+                         : " expects degrees from -89 to 89, got '") +
                text + "'";
       }
       (distance ? out.followDistance : out.followElevation) = v;

@@ -119,9 +119,8 @@ bool PipeController::open(const QString& name, QString* error) {
     for (size_t i = 0; i < joints_.size() && i < frame.jointValues.size(); ++i) {
       values[joints_[i]] = frame.jointValues[i];
     }
-    doc->liveScene()->setTraceValue(frame.colour.empty()
-                                        ? std::nullopt
-                                        : std::optional<double>(frame.colour.front()));
+    doc->liveScene()->setTraceValue(
+        frame.colour.empty() ? std::nullopt : std::optional<double>(frame.colour.front()));
     doc->applyJointValues(values);  // the view repaints from the event loop
     // the frame rate from the simulated time step
     if (sessionFrames_ > 0 && frame.time > lastTime_) {

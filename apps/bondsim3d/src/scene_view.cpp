@@ -112,8 +112,7 @@ void SceneView::keepFollowTarget(const LiveScene& scene) {
   }
 }
 
-void SceneView::setFollowTarget(const std::optional<FollowTarget>& target,
-                                const LiveScene& scene) {
+void SceneView::setFollowTarget(const std::optional<FollowTarget>& target, const LiveScene& scene) {
   follow_ = target;
   if (follow_) {
     followCamera_.reset(followPoint(scene, *follow_));

@@ -44,8 +44,8 @@ std::optional<TraceColour> traceColourOf(const Component& ipc) {
   colour.input = *input;
   bool found = false;
   for (const Port& p : ipc.ports) {
-    found = found || (p.spec.kind == PortKind::SignalIn && p.spec.dimension == 1 &&
-                      p.spec.name == *input);
+    found = found ||
+            (p.spec.kind == PortKind::SignalIn && p.spec.dimension == 1 && p.spec.name == *input);
   }
   if (!found) {
     throw std::invalid_argument("property 'trace-colour' names '" + *input +

@@ -80,8 +80,8 @@ BindingReport bindToScene(const Hello& hello, const SceneNames& scene) {
       !(std::isfinite(hello.colourMin) && std::isfinite(hello.colourMax) &&
         hello.colourMin <= hello.colourMax)) {
     report.errors.push_back("trace colour channel " + quoted(hello.colourName) +
-                            " has no valid range (min " + numberText(hello.colourMin) +
-                            ", max " + numberText(hello.colourMax) + ")");
+                            " has no valid range (min " + numberText(hello.colourMin) + ", max " +
+                            numberText(hello.colourMax) + ")");
   }
   if (hello.colourName.empty() && !hello.colourUnits.empty()) {
     report.errors.push_back("the hello gives trace colour units " + quoted(hello.colourUnits) +

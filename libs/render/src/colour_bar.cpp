@@ -62,6 +62,30 @@ vtkSmartPointer<vtkActor2D> makeBar() {
   return actor;
 }
 
+// a light, half-transparent panel behind the bar, title and labels: legible on any floor
+vtkSmartPointer<vtkActor2D> makeBackdrop() {
+  const double* b = ColourBar::kBox;
+  const double x0 = b[0] - 0.115;
+  const double x1 = 0.995;
+  const double y0 = b[1] - 0.05;
+  const double y1 = b[3] + 0.10;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(x0, y0, 0.0);
+  points->InsertNextPoint(x1, y0, 0.0);
+  points->InsertNextPoint(x1, y1, 0.0);
+  points->InsertNextPoint(x0, y1, 0.0);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType corners[4] = {0, 1, 2, 3};
+  quad->InsertNextCell(4, corners);
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(quad);
+  auto actor = viewportActor(data);
+  actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  actor->GetProperty()->SetOpacity(0.8);
+  return actor;
+}
+
 vtkSmartPointer<vtkActor2D> makeOutline() {
   const double* b = ColourBar::kBox;
   vtkNew<vtkPoints> points;
@@ -96,7 +120,10 @@ vtkSmartPointer<vtkTextActor> makeText(int justification) {
 }  // namespace
 
 ColourBar::ColourBar(const ColourScale& scale)
-    : bar_(makeBar()), outline_(makeOutline()), titleActor_(makeText(VTK_TEXT_RIGHT)) {
+    : backdrop_(makeBackdrop()),
+      bar_(makeBar()),
+      outline_(makeOutline()),
+      titleActor_(makeText(VTK_TEXT_RIGHT)) {
   titleActor_->SetPosition(kBox[2], kBox[3] + 0.05);
   titleActor_->GetTextProperty()->BoldOn();
   for (int k = 0; k < kTicks; ++k) {
@@ -134,6 +161,7 @@ void ColourBar::setViewHeight(int heightPx) {
 void ColourBar::setVisible(bool visible) {
   visible_ = visible;
   const int v = visible ? 1 : 0;
+  backdrop_->SetVisibility(v);
   bar_->SetVisibility(v);
   outline_->SetVisibility(v);
   titleActor_->SetVisibility(v);
@@ -141,6 +169,7 @@ void ColourBar::setVisible(bool visible) {
 }
 
 void ColourBar::addTo(vtkRenderer* renderer) const {
+  renderer->AddActor2D(backdrop_);
   renderer->AddActor2D(bar_);
   renderer->AddActor2D(outline_);
   renderer->AddActor2D(titleActor_);
@@ -148,6 +177,7 @@ void ColourBar::addTo(vtkRenderer* renderer) const {
 }
 
 void ColourBar::removeFrom(vtkRenderer* renderer) const {
+  renderer->RemoveActor2D(backdrop_);
   renderer->RemoveActor2D(bar_);
   renderer->RemoveActor2D(outline_);
   renderer->RemoveActor2D(titleActor_);

@@ -9,10 +9,8 @@ namespace bondsim::render {
 namespace {
 
 // plasma at 0, 0.28, 0.57 and 0.85 of its length
-constexpr std::array<std::array<double, 3>, 4> kStops{{{0.050, 0.030, 0.528},
-                                                        {0.494, 0.012, 0.658},
-                                                        {0.798, 0.280, 0.470},
-                                                        {0.973, 0.585, 0.252}}};
+constexpr std::array<std::array<double, 3>, 4> kStops{
+    {{0.050, 0.030, 0.528}, {0.494, 0.012, 0.658}, {0.798, 0.280, 0.470}, {0.973, 0.585, 0.252}}};
 
 }  // namespace
 

@@ -126,8 +126,8 @@ void SceneRecorder::record(const scene::Kinematics& kinematics, double time,
   video_.addFrame(render(time));
 }
 
-void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage frame,
-                                   double time, std::optional<double> colour) {
+void SceneRecorder::recordRendered(const scene::Kinematics& kinematics, RgbImage frame, double time,
+                                   std::optional<double> colour) {
   if (frame.width() != width() || frame.height() != height()) {
     throw std::invalid_argument("SceneRecorder: a " + std::to_string(frame.width()) + "x" +
                                 std::to_string(frame.height()) + " frame cannot go into a " +

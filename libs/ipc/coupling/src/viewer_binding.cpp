@@ -71,11 +71,10 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   const std::string* joints = ipcBlock->property("joints");
   b.hello.jointNames = joints ? words(*joints) : std::vector<std::string>{};
   if (b.hello.jointNames.size() != inputs.size()) {
-    throw std::runtime_error(where + "property 'joints' names " +
-                             std::to_string(b.hello.jointNames.size()) + " scene joints for " +
-                             std::to_string(inputs.size()) + " inputs" +
-                             (colour ? " (besides the trace colour input '" + colour->input + "')"
-                                     : std::string()));
+    throw std::runtime_error(
+        where + "property 'joints' names " + std::to_string(b.hello.jointNames.size()) +
+        " scene joints for " + std::to_string(inputs.size()) + " inputs" +
+        (colour ? " (besides the trace colour input '" + colour->input + "')" : std::string()));
   }
   const auto& channels = compiled.channelNames();
   for (const std::string& in : inputs) {

@@ -11,10 +11,10 @@ namespace bondsim::bondgraph {
 /// The trace colour channel of an ipc block, from its properties `trace-colour` (the name of one
 /// of its scalar signal inputs), `trace-units` (text) and `trace-range` ("MIN MAX").
 struct TraceColour {
-  std::string input;   ///< the ipc block's input port that carries the value, e.g. "err"
-  std::string units;   ///< the value's units as text, e.g. "m"; may be empty
-  double min = 0.0;    ///< colour map range, in `units`; min == max: the values seen so far
-  double max = 0.0;    ///< upper end of the colour map range, in `units`
+  std::string input;  ///< the ipc block's input port that carries the value, e.g. "err"
+  std::string units;  ///< the value's units as text, e.g. "m"; may be empty
+  double min = 0.0;   ///< colour map range, in `units`; min == max: the values seen so far
+  double max = 0.0;   ///< upper end of the colour map range, in `units`
 };
 
 /// Reads the trace colour channel of `ipc` (an ElementKind::Ipc component); nullopt when it has

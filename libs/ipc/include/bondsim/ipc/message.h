@@ -38,10 +38,12 @@ struct Hello {
   std::int32_t pid = 0;                 ///< the simulator's process id, for dead-peer checks
   std::vector<std::string> jointNames;  ///< scene joint paths, in the order of Frame values
   std::vector<std::string> probeNames;  ///< probes wanted, in the order of Reply points
-  std::string colourName;   ///< the trace colour channel (e.g. "Pipe.err"); "" when frames carry none
+  std::string
+      colourName;  ///< the trace colour channel (e.g. "Pipe.err"); "" when frames carry none
   std::string colourUnits;  ///< its units as text (e.g. "m"); may be empty
-  double colourMin = 0.0;   ///< colour map range, channel units; colourMin == colourMax: the values seen
-  double colourMax = 0.0;   ///< upper end of the colour map range, channel units
+  double colourMin =
+      0.0;  ///< colour map range, channel units; colourMin == colourMax: the values seen
+  double colourMax = 0.0;  ///< upper end of the colour map range, channel units
   /// field-wise equality
   bool operator==(const Hello&) const = default;
 };
@@ -59,7 +61,7 @@ struct BindingReport {
 struct Frame {
   double time = 0.0;                ///< simulated time, s
   std::vector<double> jointValues;  ///< one per hello joint, rad or m by joint kind
-  std::vector<double> colour;       ///< the trace colour value (hello colourName's units): one or none
+  std::vector<double> colour;  ///< the trace colour value (hello colourName's units): one or none
   /// field-wise equality
   bool operator==(const Frame&) const = default;
 };

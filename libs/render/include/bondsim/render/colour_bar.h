@@ -16,7 +16,8 @@ namespace bondsim::render {
 
 /// A vertical colour bar at the right edge of a view (2D actors in normalised viewport
 /// coordinates, so it keeps its place at any size): the colours of colourAt() from min (bottom)
-/// to max (top), an outline, the scale's title above it and five tick labels beside it. The
+/// to max (top), an outline, the scale's title above it and five tick labels beside it, on a
+/// light half-transparent panel. The
 /// labels are written by tickText(), so they do not depend on the locale.
 class ColourBar {
  public:
@@ -53,6 +54,7 @@ class ColourBar {
  private:
   ColourScale scale_;
   bool visible_ = false;
+  vtkSmartPointer<vtkActor2D> backdrop_;
   vtkSmartPointer<vtkActor2D> bar_;
   vtkSmartPointer<vtkActor2D> outline_;
   vtkSmartPointer<vtkTextActor> titleActor_;
