@@ -67,6 +67,30 @@ TEST(CouplingBinding, MapsJointsAndProbesOfTheIpcBlock) {
   EXPECT_EQ(b.probes[2].probe, -1);  // the time stamp
 }
 
+TEST(CouplingBinding, TheTraceColourInputIsNoJoint) {
+  // the circle's Pipe with a fourth input, the angle again, as its trace colour channel
+  std::string text = bondsim::testing::readText(kModel);
+  text.replace(text.find("<port name=\"tx\""), 0, "<port name=\"c\" kind=\"in\"/>\n      ");
+  text.replace(text.find("<property name=\"probes\""), 0,
+               "<property name=\"trace-colour\" value=\"c\"/>\n      <property "
+               "name=\"trace-units\" value=\"rad\"/>\n      <property name=\"trace-range\" "
+               "value=\"0 2\"/>\n      ");
+  text.replace(text.find("<port name=\"b\""), 0, "<port name=\"c\" kind=\"out\"/>\n      ");
+  text.replace(text.find("  </document>"), 0, "    <signal from=\"Split.c\" to=\"Pipe.c\"/>\n");
+  const auto model = bondgraph::readModelString(text, "coloured.bgm");
+  const auto compiled = dae::compileModel(model);
+  const auto b = coupling::bindToViewer(model, compiled);
+  EXPECT_EQ(b.hello.jointNames, (std::vector<std::string>{"base/x", "base/y", "base/theta"}));
+  EXPECT_EQ(b.channels.size(), 3u);
+  EXPECT_EQ(b.hello.colourName, "Pipe.c");
+  EXPECT_EQ(b.hello.colourUnits, "rad");
+  EXPECT_EQ(b.hello.colourMin, 0.0);
+  EXPECT_EQ(b.hello.colourMax, 2.0);
+  ASSERT_GE(b.colourChannel, 0);
+  EXPECT_EQ(compiled.channelNames()[static_cast<std::size_t>(b.colourChannel)], "Pipe.c");
+  for (std::size_t c : b.channels) EXPECT_NE(compiled.channelNames()[c], "Pipe.c");
+}
+
 TEST(CouplingBinding, ErrorsNameTheFileLineAndBlock) {
   const auto model = circle("base/x base/y base/theta", "base/x base/y");
   try {

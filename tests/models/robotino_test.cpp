@@ -144,7 +144,8 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   // the reference heading, an integral of time alone, is integrated apart from IDA; the three
   // rotors and the six wheel momenta are in derivative causality (index 2, reduced): 27 - 9
   EXPECT_EQ(info.sizeReport, "18 differential + 102 algebraic equations");
-  EXPECT_EQ(info.flatSizeReport, "46 differential + 583 algebraic equations");
+  // 583 before the tracking error |e| (four signal nodes and its function: 9 more)
+  EXPECT_EQ(info.flatSizeReport, "46 differential + 592 algebraic equations");
   EXPECT_EQ(info.timeSignals, 1u);
   EXPECT_EQ(info.structuralIndex, 2u);
   EXPECT_EQ(info.differentiatedEquations.size(), 24u);
@@ -158,7 +159,7 @@ TEST(RobotinoModel, InfoReportsItsEquations) {
   // the 18 roller angles are quadratures, integrated apart from IDA's 18 states; the wheel
   // momenta in derivative causality become explicit outputs of their constraint
   EXPECT_EQ(info.eventFunctions, 0u);
-  EXPECT_EQ(info.explicitEquations, 45u);
+  EXPECT_EQ(info.explicitEquations, 46u);  // with |e|, an output IDA never sees
   EXPECT_EQ(info.quadratures, 18u);
   EXPECT_EQ(info.uncontrolledStates, 18u);
   EXPECT_EQ(info.states.size(), 46u);
