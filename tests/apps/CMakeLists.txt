@@ -133,7 +133,9 @@ add_dependencies(bondsim3d_pipe_test bondsim-cli)
 bondsim_add_qtest(bondsim3d_follow_test
   SOURCES bondsim3d_follow_test.cpp
   LIBS bondsim3d_app
-  LABELS e2e)
+  LABELS ipc e2e)
+target_compile_definitions(bondsim3d_follow_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(bondsim3d_follow_test bondsim-cli)
 
 bondsim_add_qtest(bondsim3d_view_menu_test
   SOURCES bondsim3d_view_menu_test.cpp

@@ -3,9 +3,14 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+
+#include <unistd.h>
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QMenu>
+#include <QProcess>
 #include <QTest>
 #include <cmath>
 
@@ -13,6 +18,7 @@
 #include "bondsim/ui/vtk_widget.h"
 #include "live_scene.h"
 #include "main_window.h"
+#include "pipe_controller.h"
 #include "scene_document.h"
 #include "scene_view.h"
 
@@ -24,9 +30,10 @@ const char* const kCart = BONDSIM_SOURCE_DIR "/tests/render/data/Robots/TraceCar
 
 // the probe's distance from the view's centre, as a share of the view's height (which spans
 // the camera's 30 degree view angle, whatever the view's shape)
-double offCentre(SceneView* view, const LiveScene& scene) {
+double offCentre(SceneView* view, const LiveScene& scene,
+                 const std::string& probe = "TraceCart/center") {
   vtkRenderer* renderer = view->vtkWidget()->renderer();
-  const auto p = scene.kinematics().probeWorld(std::size_t{0});
+  const auto p = scene.kinematics().probeWorld(std::string_view(probe));
   renderer->SetWorldPoint(p.x, p.y, p.z, 1.0);
   renderer->WorldToDisplay();
   const double* d = renderer->GetDisplayPoint();
@@ -169,6 +176,52 @@ class FollowTest : public QObject {
     // without the trace, no bar
     window.showTraceAction()->setChecked(false);
     QVERIFY(!view->colourBar().isVisible());
+  }
+
+  // a real Robotino run over the pipe: the window follows the robot and colours its path by the
+  // tracking error the model sends; BONDSIM_DOC_IMAGES=DIR also saves viewer_follow.png there
+  void aRealRunIsFollowedAndColouredInTheWindow() {
+    MainWindow window;
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString error;
+    QVERIFY2(window.openFile(BONDSIM_SOURCE_DIR "/models/robotino/Projects/Robotino.xml", &error),
+             qPrintable(error));
+    window.showTraceAction()->setChecked(true);
+    SceneView* view = window.activeView();
+    view->setFollowSettings(bondsim::render::FollowSettings{.distance = 1.4, .elevation = 20.0});
+    QVERIFY(window.followPath("Robotino/center", &error));
+    const QString channel = QString("follow-%1").arg(getpid());
+    QVERIFY2(window.pipe()->open(channel, &error), qPrintable(error));
+    QProcess sim;
+    sim.setProcessChannelMode(QProcess::MergedChannels);
+    sim.start(BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/robotino/robotino.bgm", "--t-end",
+                            "12", "--connect", channel, "--pace", "fast", "--fps", "20",
+                            "--viewer-timeout", "60", "--quiet"});
+    QVERIFY(sim.waitForStarted());
+    QElapsedTimer clock;
+    clock.start();
+    while (sim.state() != QProcess::NotRunning && clock.elapsed() < 300000) QTest::qWait(20);
+    const QByteArray said = sim.readAll();
+    QVERIFY2(sim.exitCode() == 0, said.constData());
+    QCOMPARE(window.pipe()->framesServed(), 241L);
+    QVERIFY(view->colourBar().isVisible());
+    QCOMPARE(QString::fromStdString(view->colourBar().title()), QString("Pipe.err (m)"));
+    QCOMPARE(view->colourBar().labels().back(), std::string("2e-06"));  // the model's trace-range
+    QVERIFY(view->trace().values().size() > 200);
+    const auto [lo, hi] =
+        std::minmax_element(view->trace().values().begin(), view->trace().values().end());
+    QVERIFY2(*lo >= 0.0 && *hi > *lo && *hi < 2e-6, qPrintable(QString::number(*hi)));
+    const double off = offCentre(view, *window.activeDocument()->liveScene(), "Robotino/center");
+    QVERIFY2(off < 0.25, qPrintable(QString::number(off)));
+    const QByteArray folder = qgetenv("BONDSIM_DOC_IMAGES");
+    if (!folder.isEmpty()) {
+      qInfo("the probe is %g of the view's height off its centre", off);
+      QTest::qWait(200);
+      QVERIFY(window.grab().save(QString::fromUtf8(folder) + "/viewer_follow.png"));
+    }
+    window.pipe()->close();
   }
 };
 
