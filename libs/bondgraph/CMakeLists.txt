@@ -20,4 +20,5 @@ bondsim_add_library(bondgraph
     src/library.cpp
     src/reference_check.cpp
     src/trace_colour.cpp
+    src/property_words.cpp
   PRIVATE_DEPS bondsim::expr bondsim::files pugixml::pugixml)

@@ -15,6 +15,7 @@ bondsim_add_gtest(bondgraph_io_test
     library_test.cpp
     name_index_test.cpp
     trace_colour_test.cpp
+    property_words_test.cpp
   LIBS bondsim::bondgraph bondsim_test_support
   LABELS unit)
 # the reader's name index is a detail of the library, tested on its own

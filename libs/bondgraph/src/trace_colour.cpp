@@ -1,4 +1,5 @@
 #include "bondsim/bondgraph/trace_colour.h"
+#include "bondsim/bondgraph/property_words.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -9,13 +10,6 @@
 namespace bondsim::bondgraph {
 
 namespace {
-
-std::vector<std::string> words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
 
 std::string scalarInputs(const Component& ipc) {
   std::string out;
@@ -54,7 +48,7 @@ std::optional<TraceColour> traceColourOf(const Component& ipc) {
   }
   if (units != nullptr) colour.units = *units;
   if (range != nullptr) {
-    const auto parts = words(*range);
+    const auto parts = propertyWords(*range);
     const auto lo = parts.size() == 2 ? detail::parseNumber(parts[0]) : std::nullopt;
     const auto hi = parts.size() == 2 ? detail::parseNumber(parts[1]) : std::nullopt;
     if (!lo || !hi || !(*lo < *hi)) {

@@ -1,5 +1,6 @@
 #include "bondsim/coupling/viewer_binding.h"
 
+#include "bondsim/bondgraph/property_words.h"
 #include "bondsim/bondgraph/trace_colour.h"
 
 #include <unistd.h>
@@ -12,13 +13,6 @@
 namespace bondsim::coupling {
 
 namespace {
-
-std::vector<std::string> words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
 
 // "Port" for a scalar port, "Port.i" for element i of a vector port
 std::vector<std::string> elementNames(const bondgraph::Component& c, bondgraph::PortKind kind) {
@@ -69,7 +63,7 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
     b.hello.colourMax = colour->max;
   }
   const std::string* joints = ipcBlock->property("joints");
-  b.hello.jointNames = joints ? words(*joints) : std::vector<std::string>{};
+  b.hello.jointNames = joints ? bondgraph::propertyWords(*joints) : std::vector<std::string>{};
   if (b.hello.jointNames.size() != inputs.size()) {
     throw std::runtime_error(
         where + "property 'joints' names " + std::to_string(b.hello.jointNames.size()) +
@@ -95,7 +89,7 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   // probes: one coordinate (or the time stamp) per output element
   const auto outputs = elementNames(*ipcBlock, bondgraph::PortKind::SignalOut);
   const std::string* probes = ipcBlock->property("probes");
-  const auto entries = probes ? words(*probes) : std::vector<std::string>{};
+  const auto entries = probes ? bondgraph::propertyWords(*probes) : std::vector<std::string>{};
   if (entries.size() != outputs.size()) {
     throw std::runtime_error(where + "property 'probes' has " + std::to_string(entries.size()) +
                              " entries for " + std::to_string(outputs.size()) + " outputs");
