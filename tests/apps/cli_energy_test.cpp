@@ -12,31 +12,16 @@
 #include <vector>
 
 #include "run_process.h"
+#include "test_files.h"
 
 namespace {
 
+using bondsim::testing::readCsvCells;
 using bondsim::testing::runProcess;
-
-std::vector<std::vector<std::string>> readRows(const std::string& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream cellsOf(line);
-    for (std::string cell; std::getline(cellsOf, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-std::string scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-scratch";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using bondsim::testing::scratchFile;
 
 TEST(CliEnergy, TheRlcWritesItsEnergyColumnsAfterItsOutputsAndTheBalance) {
-  const std::string csv = scratch("cli_energy_rlc.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_energy_rlc.csv");
   ::setenv("LC_ALL", "de_DE.UTF-8", 1);  // a decimal comma where installed: the CSV keeps '.'
   const auto r = runProcess(BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm",
                                           "--energy", "--out", csv});
@@ -44,7 +29,7 @@ TEST(CliEnergy, TheRlcWritesItsEnergyColumnsAfterItsOutputsAndTheBalance) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("bondsim-cli: energy: residual "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("does not conserve power"), std::string::npos) << r.output;
-  const auto rows = readRows(csv);
+  const auto rows = readCsvCells(csv);
   ASSERT_EQ(rows.size(), 1u + 601u);
   const std::vector<std::string> expected{"time",
                                           "Plot.uC",

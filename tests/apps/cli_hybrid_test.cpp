@@ -9,39 +9,22 @@
 #include <vector>
 
 #include "run_process.h"
+#include "test_files.h"
 
 namespace {
 
+using bondsim::testing::readCsvCells;
 using bondsim::testing::runProcess;
-
-std::vector<std::vector<std::string>> readRows(const std::string& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::size_t start = 0;
-    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
-      cells.push_back(line.substr(start, comma - start));
-    cells.push_back(line.substr(start));
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-std::string scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-scratch";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using bondsim::testing::scratchFile;
 
 TEST(CliHybrid, EventRowsShowTheValuesBeforeAndAfterTheEvent) {
   // the mass stops at t = 0.75, an output time: the friction drops from Fc = 4 to 0 there
-  const std::string csv = scratch("cli_hybrid_event_rows.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_hybrid_event_rows.csv");
   const auto r = runProcess(
       BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/examples/hybrid/coulomb_friction.bgm",
                     "--event-rows", "--out", csv, "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const auto rows = readRows(csv);
+  const auto rows = readCsvCells(csv);
   ASSERT_EQ(rows.size(), 1u + 201u + 1u);  // header, the grid, one more row at the event
   const auto& header = rows.front();
   const auto column = [&](const std::string& name) {
@@ -57,7 +40,7 @@ TEST(CliHybrid, EventRowsShowTheValuesBeforeAndAfterTheEvent) {
 }
 
 TEST(CliHybrid, AChatteringModelStopsNamingTheOperationAndKeepsItsRows) {
-  const std::string csv = scratch("cli_hybrid_chattering.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_hybrid_chattering.csv");
   std::filesystem::remove(csv);
   std::filesystem::remove(csv + ".partial");
   const auto r = runProcess(
@@ -71,7 +54,7 @@ TEST(CliHybrid, AChatteringModelStopsNamingTheOperationAndKeepsItsRows) {
   EXPECT_NE(r.output.find("event at t = 1.5"), std::string::npos) << r.output;
   // the rows up to the failure are kept beside the requested file, which is not written
   EXPECT_FALSE(std::filesystem::exists(csv));
-  const auto rows = readRows(csv + ".partial");
+  const auto rows = readCsvCells(csv + ".partial");
   ASSERT_EQ(rows.size(), 1u + 150u);  // t = 0, 0.01, ..., 1.49
   EXPECT_EQ(rows[1][0], "0");
   EXPECT_EQ(rows.back()[0], "1.49");

@@ -13,17 +13,9 @@ namespace {
 
 using bondsim::testing::readText;
 using bondsim::testing::runProcess;
+using bondsim::testing::scratchFile;
 
 const std::string kModel = BONDSIM_SOURCE_DIR "/tests/apps/data/malformed_nan_output.bgm";
-
-std::string scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-scratch";
-  std::filesystem::create_directories(dir);
-  const std::string file = (dir / name).string();
-  std::filesystem::remove(file);
-  std::filesystem::remove(file + ".partial");
-  return file;
-}
 
 // the lines of a text file
 std::vector<std::string> lines(const std::string& text) {
@@ -35,7 +27,7 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(CliNonfinite, ANanOutputStopsTheRunNamingTheOutputAndTheTime) {
-  const std::string csv = scratch("cli_nonfinite_stop.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_nonfinite_stop.csv");
   const auto r = runProcess(BONDSIM_CLI, {"run", kModel, "--out", csv, "--quiet"});
   EXPECT_EQ(r.exitCode, 1) << r.output;
   // sqrt(c - t) with c = 0.255: the row at t = 0.26 is the first with a NaN
@@ -53,7 +45,7 @@ TEST(CliNonfinite, ANanOutputStopsTheRunNamingTheOutputAndTheTime) {
 }
 
 TEST(CliNonfinite, AllowNonfiniteRunsToTheEndWithTheNanInTheFile) {
-  const std::string csv = scratch("cli_nonfinite_allowed.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_nonfinite_allowed.csv");
   const auto r =
       runProcess(BONDSIM_CLI, {"run", kModel, "--out", csv, "--quiet", "--allow-nonfinite"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -76,7 +68,7 @@ long quadratureEvaluations(const std::string& output) {
 
 TEST(CliNonfinite, ANanQuadratureRateStopsAtOnceNamingTheIntegrator) {
   // before the stop, each step bisected to the depth limit: 0.1 s took 39 M evaluations
-  const std::string csv = scratch("cli_nonfinite_quadrature.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_nonfinite_quadrature.csv");
   const auto r = runProcess(BONDSIM_CLI, {"run", kQuadrature, "--out", csv});
   EXPECT_EQ(r.exitCode, 1) << r.output;
   // sqrt(c - t) with c = 0.055 inside the step that passes it
@@ -90,7 +82,7 @@ TEST(CliNonfinite, ANanQuadratureRateStopsAtOnceNamingTheIntegrator) {
 }
 
 TEST(CliNonfinite, AnAllowedNanQuadratureRateIsNotBisected) {
-  const std::string csv = scratch("cli_nonfinite_quadrature_allowed.csv");
+  const std::string csv = scratchFile(BONDSIM_BINARY_DIR, "cli_nonfinite_quadrature_allowed.csv");
   const auto r = runProcess(BONDSIM_CLI, {"run", kQuadrature, "--out", csv, "--allow-nonfinite"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const long evaluations = quadratureEvaluations(r.output);
