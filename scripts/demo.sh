@@ -51,7 +51,7 @@ child_cpu() {
   rm -f "$f"
 }
 start=$(date +%s)
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --demo
 installed=$(date +%s)
 echo "demo.sh: set-up took $((installed - start)) s"
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
