@@ -3,8 +3,9 @@ set(package_dir ${PROJECT_BINARY_DIR}/package-test)
 add_test(NAME deb_package_build
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DOUT=${package_dir}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/build_package.cmake)
+bondsim_test_timeout(package_timeout 600)
 set_tests_properties(deb_package_build PROPERTIES LABELS e2e FIXTURES_SETUP deb_package
-                     TIMEOUT 600)
+                     TIMEOUT ${package_timeout})
 
 bondsim_add_gtest(deb_package_test
   SOURCES deb_package_test.cpp
