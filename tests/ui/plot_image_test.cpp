@@ -1,4 +1,5 @@
 #include "bondsim/ui/plot_image.h"
+#include "bondsim/ui/plot_style.h"
 
 #include <gtest/gtest.h>
 
@@ -38,16 +39,67 @@ TEST_F(PlotImageTest, CurveIsDrawnInItsColour) {
   plot.series = {lower, s};
   const QImage image = drawPlot(plot, 400, 300);
   ASSERT_EQ(image.width(), 400);
-  // the first series is blue, the second red; look for each colour along the middle column
+  // the first series is blue, the second red; look for each hue along the middle column (a
+  // line between pixel rows is antialiased: lighter, of the same hue)
   bool blue = false, red = false;
   for (int y = 0; y < 300; ++y) {
     const QColor c = image.pixelColor(200, y);
-    if (c.blue() > 150 && c.red() < 80) blue = true;
-    if (c.red() > 180 && c.green() < 80 && c.blue() < 80) red = true;
+    if (c.hsvSaturation() < 100) continue;
+    if (c.hsvHue() > 195 && c.hsvHue() < 215) blue = true;
+    if (c.hsvHue() < 10 || c.hsvHue() > 350) red = true;
   }
   EXPECT_TRUE(blue);
   EXPECT_TRUE(red);
   EXPECT_EQ(image.pixelColor(2, 2), QColor(Qt::white));
+}
+
+TEST_F(PlotImageTest, TickLabelsHaveShortExponentsAndNoMinusZero) {
+  EXPECT_EQ(tickLabel(5e-7, 5e-7, 2e-6), "5e-7");
+  EXPECT_EQ(tickLabel(-1.5e-6, 5e-7, 2e-6), "-1.5e-6");
+  EXPECT_EQ(tickLabel(-1e-22, 5e-7, 2e-6), "0");
+  EXPECT_EQ(tickLabel(2e5, 1e5, 5e5), "2e5");
+  EXPECT_EQ(tickLabel(0.25, 0.05, 1.0), "0.25");
+  EXPECT_EQ(tickLabel(40, 10, 50), "40");
+}
+
+// the legend gets rows of its own under the x label, wrapped at the image's width, and the
+// curves keep room inside the frame
+TEST_F(PlotImageTest, TheLegendNeverOverlapsTheAxisLabelOrTheImageEdge) {
+  PlotData plot;
+  plot.xLabel = "time [s]";
+  for (const char* name : {"Xc - Xref [m]", "Yc - Yref [m]", "phi - phiref [rad]",
+                           "a rather long fourth name [unit]", "and a fifth one [m/s]"}) {
+    plot.series.push_back({name, {0.0, 50.0}, {-2e-6, 8e-7}});
+  }
+  const QImage probe(1, 1, QImage::Format_RGB32);
+  const QFontMetrics fm(QFont(), &probe);
+  for (const int width : {1000, 400}) {
+    const PlotLayout layout = plotLayout(plot, width, 600, fm);
+    ASSERT_EQ(layout.legend.size(), plot.series.size());
+    EXPECT_GE(layout.xLabel.top(), layout.area.bottom() + fm.height());  // under the tick labels
+    for (std::size_t i = 0; i < layout.legend.size(); ++i) {
+      const QRectF& box = layout.legend[i];
+      EXPECT_FALSE(box.intersects(layout.xLabel)) << i << " at width " << width;
+      EXPECT_FALSE(box.intersects(layout.area)) << i;
+      EXPECT_LE(box.bottom(), 600.0) << i;
+      for (std::size_t k = 0; k < i; ++k) EXPECT_FALSE(box.intersects(layout.legend[k])) << i << k;
+      EXPECT_TRUE(box.right() <= width || box.left() == layout.legend.front().left()) << i;
+    }
+    if (width == 400) {
+      EXPECT_GT(layout.legend.back().top(), layout.legend.front().top());
+    }
+  }
+  // the extremes of a curve stay off the frame: no curve pixel on the frame's top or bottom row
+  plot.series.resize(1);
+  const QImage image = drawPlot(plot, 1000, 600);
+  const QRectF area = plotLayout(plot, 1000, 600, QFontMetrics(QFont(), &image)).area;
+  const auto isBlue = [](QColor c) {
+    return c.hsvSaturation() > 60 && c.hsvHue() > 195 && c.hsvHue() < 215;
+  };
+  for (int x = static_cast<int>(area.left()) + 2; x < static_cast<int>(area.right()) - 2; ++x) {
+    EXPECT_FALSE(isBlue(image.pixelColor(x, static_cast<int>(area.top()) + 1))) << x;
+    EXPECT_FALSE(isBlue(image.pixelColor(x, static_cast<int>(area.bottom()) - 1))) << x;
+  }
 }
 
 TEST_F(PlotImageTest, SaveWritesAPngAndRejectsTinySizes) {

@@ -12,40 +12,53 @@
 #include <string_view>
 
 #include "bondsim/files/atomic_file.h"
+#include "bondsim/ui/plot_ranges.h"
 #include "bondsim/ui/plot_style.h"
 
 namespace bondsim::ui {
 
 namespace {
 
-struct Range {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  // a usable, non-empty span
-  void settle() {
-    if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
-    if (hi - lo < 1e-300) {
-      const double pad = std::max(std::abs(lo) * 0.05, 1e-12);
-      lo -= pad;
-      hi += pad;
-    }
-  }
-};
-
-QString tickText(double v, double step) {
-  if (std::abs(v) < step * 1e-9) v = 0.0;
-  const double mag = std::max(std::abs(v), step);
-  if (mag >= 1e5 || mag < 1e-3) return QString::number(v, 'g', 4);
-  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  return QString::number(v, 'f', decimals);
-}
+constexpr double kSampleWidth = 18.0;  // the legend's line sample [px]
+constexpr double kSampleGap = 4.0;     // between the sample and the name [px]
+constexpr double kEntryGap = 12.0;     // between legend entries [px]
 
 }  // namespace
+
+PlotLayout plotLayout(const PlotData& plot, int width, int height, const QFontMetrics& fm) {
+  PlotLayout layout;
+  const double h = fm.height();
+  const double left = fm.horizontalAdvance("-0.000000") + h + 12;
+  const double right = 16, top = h * 2 + 8;
+  // legend entries in rows, wrapped at the image's right margin
+  std::vector<std::pair<int, double>> place;  // row, x of each entry
+  int rows = plot.series.empty() ? 0 : 1;
+  double x = left;
+  for (const PlotSeries& s : plot.series) {
+    const double w =
+        kSampleWidth + kSampleGap + fm.horizontalAdvance(QString::fromStdString(s.name));
+    if (x > left && x + w > width - right) {
+      ++rows;
+      x = left;
+    }
+    place.emplace_back(rows - 1, x);
+    x += w + kEntryGap;
+  }
+  // under the area: the tick labels, the x label, then the legend rows
+  const double bottom = h * (2 + rows) + 12;
+  layout.area =
+      QRectF(left, top, std::max(1.0, width - left - right), std::max(1.0, height - top - bottom));
+  const QString xl = QString::fromStdString(plot.xLabel);
+  const double xw = fm.horizontalAdvance(xl);
+  layout.xLabel = QRectF(layout.area.center().x() - xw / 2, layout.area.bottom() + h + 4, xw, h);
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const double w = kSampleWidth + kSampleGap +
+                     fm.horizontalAdvance(QString::fromStdString(plot.series[i].name));
+    layout.legend.emplace_back(place[i].second, layout.xLabel.bottom() + 4 + place[i].first * h, w,
+                               h);
+  }
+  return layout;
+}
 
 std::vector<double> niceTicks(double lo, double hi, int target) {
   std::vector<double> ticks;
@@ -63,39 +76,19 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
   painter.setRenderHint(QPainter::Antialiasing);
   const QFontMetrics fm(painter.font());
 
-  Range xr, yr;
-  for (const PlotSeries& s : plot.series) {
-    for (double v : s.x) xr.add(v);
-    for (double v : s.y) yr.add(v);
-  }
-  xr.settle();
-  yr.settle();
-
-  // plot area inside margins for labels and legend
-  const int left = fm.horizontalAdvance("-0.000000") + fm.height() + 12;
-  const int right = 16;
-  const int top = fm.height() * 2 + 8;
-  const int bottom = fm.height() * 3 + 8;
-  QRectF area(left, top, width - left - right, height - top - bottom);
-  if (plot.equalAspect) {
-    // same metres per pixel on both axes
-    const double sx = (xr.hi - xr.lo) / area.width();
-    const double sy = (yr.hi - yr.lo) / area.height();
-    if (sx > sy) {
-      const double mid = (yr.lo + yr.hi) / 2, half = sx * area.height() / 2;
-      yr.lo = mid - half, yr.hi = mid + half;
-    } else {
-      const double mid = (xr.lo + xr.hi) / 2, half = sy * area.width() / 2;
-      xr.lo = mid - half, xr.hi = mid + half;
-    }
-  }
-  auto px = [&](double x) { return area.left() + (x - xr.lo) / (xr.hi - xr.lo) * area.width(); };
-  auto py = [&](double y) { return area.bottom() - (y - yr.lo) / (yr.hi - yr.lo) * area.height(); };
+  const PlotLayout layout = plotLayout(plot, width, height, fm);
+  const QRectF area = layout.area;
+  // the widget's ranges: 5 % room out to whole ticks, or equal units per pixel
+  const PlotRanges ranges = plotRanges(plot, {}, {}, 1, area.width(), area.height());
+  const auto [x0, x1] = ranges.x;
+  const auto [y0, y1] = ranges.y.front();
+  auto px = [&](double x) { return area.left() + (x - x0) / (x1 - x0) * area.width(); };
+  auto py = [&](double y) { return area.bottom() - (y - y0) / (y1 - y0) * area.height(); };
 
   // grid, ticks and tick labels
   painter.setPen(QPen(QColor(225, 225, 225), 1));
-  const auto xt = niceTicks(xr.lo, xr.hi, 8);
-  const auto yt = niceTicks(yr.lo, yr.hi, 6);
+  const auto xt = niceTicks(x0, x1, 8);
+  const auto yt = niceTicks(y0, y1, 6);
   for (double v : xt) painter.drawLine(QPointF(px(v), area.top()), QPointF(px(v), area.bottom()));
   for (double v : yt) painter.drawLine(QPointF(area.left(), py(v)), QPointF(area.right(), py(v)));
   painter.setPen(Qt::black);
@@ -103,12 +96,12 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double v : xt) {
-    const QString s = tickText(v, xstep);
+    const QString s = tickLabel(v, xstep, std::max(std::abs(x0), std::abs(x1)));
     painter.drawText(QPointF(px(v) - fm.horizontalAdvance(s) / 2.0, area.bottom() + fm.height()),
                      s);
   }
   for (double v : yt) {
-    const QString s = tickText(v, ystep);
+    const QString s = tickLabel(v, ystep, std::max(std::abs(y0), std::abs(y1)));
     painter.drawText(QPointF(area.left() - fm.horizontalAdvance(s) - 4, py(v) + fm.ascent() / 2.0),
                      s);
   }
@@ -116,10 +109,7 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
   // title and axis labels
   const QString title = QString::fromStdString(plot.title);
   painter.drawText(QPointF((width - fm.horizontalAdvance(title)) / 2.0, fm.height() + 2), title);
-  const QString xl = QString::fromStdString(plot.xLabel);
-  painter.drawText(QPointF(area.center().x() - fm.horizontalAdvance(xl) / 2.0,
-                           area.bottom() + fm.height() * 2 + 4),
-                   xl);
+  painter.drawText(layout.xLabel, Qt::AlignCenter, QString::fromStdString(plot.xLabel));
   painter.save();
   painter.translate(fm.height(), area.center().y());
   painter.rotate(-90);
@@ -153,16 +143,15 @@ QImage drawPlot(const PlotData& plot, int width, int height) {
   }
   painter.setClipping(false);
 
-  // legend along the bottom
-  double lx = area.left();
-  const double ly = height - fm.height() / 2.0 - 2;
+  // legend in rows under the x label
   for (size_t i = 0; i < plot.series.size(); ++i) {
-    const QString name = QString::fromStdString(plot.series[i].name);
+    const QRectF box = layout.legend[i];
+    const double mid = box.center().y();
     painter.setPen(seriesPen(i, 3));
-    painter.drawLine(QPointF(lx, ly - fm.ascent() / 3.0), QPointF(lx + 18, ly - fm.ascent() / 3.0));
+    painter.drawLine(QPointF(box.left(), mid), QPointF(box.left() + kSampleWidth, mid));
     painter.setPen(Qt::black);
-    painter.drawText(QPointF(lx + 22, ly), name);
-    lx += 34 + fm.horizontalAdvance(name);
+    painter.drawText(box.adjusted(kSampleWidth + kSampleGap, 0, 0, 0),
+                     Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(plot.series[i].name));
   }
   return image;
 }

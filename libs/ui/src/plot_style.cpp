@@ -46,4 +46,17 @@ QString tickFormat(double step, double magnitude) {
   return QString("%.%1f").arg(decimals);
 }
 
+QString tickLabel(double value, double step, double magnitude) {
+  if (std::abs(value) < step * 1e-9) value = 0.0;
+  QString text = QString::asprintf(tickFormat(step, magnitude).toLatin1().constData(), value);
+  // "5e-07" -> "5e-7", "2e+05" -> "2e5"
+  const qsizetype e = text.indexOf('e');
+  if (e < 0) return text;
+  QString exponent = text.mid(e + 1);
+  const bool negative = exponent.startsWith('-');
+  if (negative || exponent.startsWith('+')) exponent.remove(0, 1);
+  while (exponent.size() > 1 && exponent.startsWith('0')) exponent.remove(0, 1);
+  return text.left(e + 1) + (negative ? "-" : "") + exponent;
+}
+
 }  // namespace bondsim::ui

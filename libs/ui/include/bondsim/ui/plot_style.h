@@ -22,5 +22,8 @@ QPen seriesPen(std::size_t index, double width);
 double niceStep(double lo, double hi, int target);
 /// The printf format of tick labels `step` apart (e.g. "%.2f"; "%.3g" past 1e5 or below 1e-3).
 QString tickFormat(double step, double magnitude);
+/// The label of tick `value` on an axis with ticks `step` apart and values up to `magnitude`, in
+/// tickFormat's form with a short exponent ("5e-7", "-1.5e-6", "2e5"; 0 as "0").
+QString tickLabel(double value, double step, double magnitude);
 
 }  // namespace bondsim::ui
