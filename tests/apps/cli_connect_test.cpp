@@ -67,6 +67,34 @@ TEST(CliConnect, FastRunSendsEveryFrameAndHoldsTheRepliesOneFrameLate) {
   }
 }
 
+// realtime: each frame's reply is waited for, so the row after it lags it by one frame, never
+// two; the CSV's last column says so row by row (nan before the first reply)
+TEST(CliConnect, RealtimeRowsLagTheirRepliesByOneFrameAndTheCsvSaysSo) {
+  const std::string channel = channelFor("delay");
+  const Viewer viewer = startViewer(channel);
+  const std::string csv = kOut + "/" + channel + ".csv";
+  const auto r =
+      runProcess(BONDSIM_CLI, {"run", kModel, "--connect", channel, "--fps", "20", "--pace",
+                               "realtime", "--viewer-timeout", "30", "--out", csv});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(waitProcessFor(viewer.pid, 30), 0);
+  EXPECT_NE(r.output.find("41 frames sent, 41 replies, 0 skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bondsim-cli: probe reply delay in frames: mean 1, max 1 (40 rows; "
+                          "column Pipe.delay_frames)"),
+            std::string::npos)
+      << r.output;
+  const auto cells = readCsvCells(csv);
+  ASSERT_EQ(cells.size(), 42u);
+  ASSERT_EQ(cells[0].size(), 8u);
+  EXPECT_EQ(cells[0][7], "Pipe.delay_frames");
+  EXPECT_EQ(cells[1][7], "nan");
+  for (size_t k = 2; k < cells.size(); ++k) {
+    EXPECT_EQ(cells[k][7], "1") << k;
+    // the time stamp it is measured from: the frame before this row
+    EXPECT_NEAR(std::stod(cells[k][6]), std::stod(cells[k - 1][0]), 1e-12) << k;
+  }
+}
+
 TEST(CliConnect, UnknownJointIsRefusedOnBothSides) {
   const std::string channel = channelFor("misnamed");
   const std::string model = kOut + "/" + channel + ".bgm";

@@ -67,3 +67,11 @@ bondsim_add_gtest(coupling_tests
   LABELS ipc)
 target_compile_definitions(coupling_tests PRIVATE LINK_VIEWER_PATH="$<TARGET_FILE:link_viewer>")
 add_dependencies(coupling_tests link_viewer)
+
+# coupling::RowReply: the delay of a held reply, and a realtime run against a real bondsim3d
+bondsim_add_gui_gtest(reply_delay_test
+  SOURCES reply_delay_test.cpp
+  LIBS bondsim::coupling bondsim_test_support
+  LABELS ipc)
+target_compile_definitions(reply_delay_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(reply_delay_test bondsim3d)

@@ -187,6 +187,14 @@ TEST(CouplingRun, EveryFrameIsAnsweredAndHeldOneFrameLate) {
     return true;
   });
   const auto stats = c.finish();
+  // the reply to frame k is held from t_k on: the row at t_(k+1) lags it by one frame
+  EXPECT_EQ(c.delayStats().rows(), 40u);
+  EXPECT_EQ(c.delayStats().meanFrames(), 1.0);
+  EXPECT_EQ(c.delayStats().maxFrames(), 1.0);
+  EXPECT_EQ(c.rowReply().rowTime, 2.0);
+  EXPECT_EQ(c.rowReply().replyTime, 1.95);
+  EXPECT_EQ(c.rowReply().delayFrames, 1.0);
+  EXPECT_EQ(stats.framesLate, 0u);
   EXPECT_EQ(stats.framesSent, 41u);
   EXPECT_EQ(stats.repliesReceived, 41u);
   EXPECT_EQ(c.finish().framesSent, 41u);  // a second finish changes nothing

@@ -2,6 +2,9 @@
 // not; output times that are not frame times send nothing; frame times stepped over are skipped
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "bondsim/ipc/pacing.h"
 #include "bondsim/ipc/simulator_link.h"
 #include "fake_scene.h"
@@ -50,6 +53,42 @@ TEST(PacerSession, RealtimeTwentyFramesAtTwentyFpsTakeAtLeastNineHundredFiftyMs)
     EXPECT_EQ(t, static_cast<double>(k) / 20.0);
   }
   EXPECT_EQ(s.link.lastReply()->frameTime, 19.0 / 20.0);
+}
+
+// the feedback rule: on return from a frame's atOutput the reply to that very frame is held,
+// in realtime as in fast, so a model holding it from t_k on lags by one frame at most
+TEST(PacerSession, RealtimeHoldsTheReplyToTheFrameJustSent) {
+  Session s;
+  FramePacer pacer(s.link, PacingOptions{20.0, PacingMode::Realtime, ViewerLossPolicy::Stop});
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_EQ(pacer.atOutput(frameTime(k, 20.0), testing::fakeValues(k, 3)), PaceAction::Continue);
+    ASSERT_TRUE(s.link.lastReply().has_value()) << k;
+    EXPECT_EQ(s.link.lastReply()->frameTime, frameTime(k, 20.0)) << k;
+    EXPECT_EQ(s.link.framesInFlight(), 0u) << k;
+  }
+  EXPECT_EQ(pacer.finish().repliesReceived, 10u);
+}
+
+// a frame reached after its wall-clock moment is late, and counted (never in fast pacing)
+TEST(PacerSession, AFrameReachedAfterItsMomentIsCountedLate) {
+  Session s;
+  FramePacer pacer(s.link, PacingOptions{20.0, PacingMode::Realtime, ViewerLossPolicy::Stop});
+  ASSERT_EQ(pacer.atOutput(0.0, testing::fakeValues(0, 3)), PaceAction::Continue);
+  // frame 1 is due 50 ms after frame 0 was reached; sleeping 200 ms reaches it later, surely
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(pacer.atOutput(frameTime(1, 20.0), testing::fakeValues(1, 3)), PaceAction::Continue);
+  EXPECT_EQ(s.link.lastReply()->frameTime, frameTime(1, 20.0));  // late, but answered
+  const PacingStats stats = pacer.finish();
+  EXPECT_EQ(stats.framesLate, 1u);
+  EXPECT_GE(stats.maxLateness, 0.15);
+  EXPECT_NE(summary(stats).find(", 1 frame late"), std::string::npos) << summary(stats);
+
+  Session fast;
+  FramePacer lockStep(fast.link, PacingOptions{20.0, PacingMode::Fast, ViewerLossPolicy::Stop});
+  ASSERT_EQ(lockStep.atOutput(0.0, testing::fakeValues(0, 3)), PaceAction::Continue);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(lockStep.atOutput(frameTime(1, 20.0), testing::fakeValues(1, 3)), PaceAction::Continue);
+  EXPECT_EQ(lockStep.finish().framesLate, 0u);
 }
 
 TEST(PacerSession, FinerOutputGridSendsOnlyTheFrameTimes) {

@@ -81,12 +81,16 @@ TEST(Pacing, SummaryReadsTheSameInEveryLocale) {
   stats.maxLateness = 0.0004;
   const std::string expected =
       "200 frames sent, 199 replies, 0 skipped; round trip median 31.3 µs, p99 80.0 µs; max "
-      "lateness 0.4 ms";
+      "lateness 0.4 ms, 0 frames late";
   EXPECT_EQ(summary(stats), expected);
   if (std::setlocale(LC_NUMERIC, "de_DE.UTF-8") != nullptr) {
     EXPECT_EQ(summary(stats), expected);
     std::setlocale(LC_NUMERIC, "C");
   }
+  stats.framesLate = 1;
+  EXPECT_NE(summary(stats).find("max lateness 0.4 ms, 1 frame late"), std::string::npos)
+      << summary(stats);
+  stats.framesLate = 0;
   stats.viewerLost = true;
   stats.lostReason = "the viewer ended the session";
   EXPECT_EQ(summary(stats), expected + "; viewer lost: the viewer ended the session");

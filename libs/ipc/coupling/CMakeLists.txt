@@ -3,6 +3,7 @@
 bondsim_add_library(coupling
   SOURCES
     src/frame_grid.cpp
+    src/reply_delay.cpp
     src/viewer_binding.cpp
     src/viewer_coupling.cpp
   PUBLIC_DEPS bondsim::ipc bondsim::dae bondsim::bondgraph)

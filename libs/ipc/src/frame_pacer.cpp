@@ -61,25 +61,26 @@ PaceAction FramePacer::atOutput(double t, std::span<const double> jointValues,
   }
   ++next_;
   if (options_.mode == PacingMode::Realtime) {
+    const auto reached = Clock::now();
     if (!wallStart_) {
-      wallStart_ = Clock::now();
+      wallStart_ = reached;
       firstFrameTime_ = frameT;
     }
     const auto target = *wallStart_ + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(frameT - firstFrameTime_));
+    // reached after its moment: the solver, or the wait for the last reply, took too long
+    if (reached > target) ++late_;
     waitUntil(target);
     maxLateness_ =
         std::max(maxLateness_, std::chrono::duration<double>(Clock::now() - target).count());
   }
   if (link_.viewerLost()) return afterLoss();
   if (link_.sendFrame(frameT, jointValues, colour)) {
-    if (options_.mode == PacingMode::Fast) {
-      // lock-step: the viewer's reply, or its loss after the viewer timeout
-      while (link_.framesInFlight() > 0 &&
-             link_.awaitReply(std::chrono::milliseconds(1000)) != ReplyWait::ViewerLost) {
-      }
-    } else {
-      (void)link_.awaitReply(std::chrono::milliseconds(0));
+    // both modes: this frame's reply (or the viewer's loss after the viewer timeout) before the
+    // model goes on, so the reply to frame k is held from t_k on: at most one frame of lag.
+    // Realtime slips (the next frame is late) rather than the feedback lagging.
+    while (link_.framesInFlight() > 0 &&
+           link_.awaitReply(std::chrono::milliseconds(1000)) != ReplyWait::ViewerLost) {
     }
   }
   return link_.viewerLost() ? afterLoss() : PaceAction::Continue;
@@ -100,6 +101,7 @@ PacingStats FramePacer::stats() const {
   s.medianRoundTrip = quantile(link_.roundTrips(), 0.5);
   s.p99RoundTrip = quantile(link_.roundTrips(), 0.99);
   s.maxLateness = maxLateness_;
+  s.framesLate = late_;
   s.viewerLost = link_.viewerLost();
   s.lostReason = link_.lostReason();
   return s;

@@ -43,6 +43,7 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   const std::string where = model.sourceFile + ":" + std::to_string(ipcBlock->line) +
                             ": <component name=\"" + ipcBlock->name + "\">: ";
   ViewerBinding b;
+  b.blockName = ipcBlock->name;
   b.hello.modelName = model.name;
   b.hello.pid = static_cast<std::int32_t>(getpid());
 

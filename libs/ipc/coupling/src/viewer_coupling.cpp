@@ -71,6 +71,11 @@ double ViewerCoupling::solverInterval(double h) const {
 }
 
 bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
+  // the row was computed with the reply applied before it
+  rowReply_.rowTime = row.time;
+  rowReply_.replyTime = appliedReply_;
+  rowReply_.delayFrames = delayInFrames(row.time, appliedReply_, pacing_.fps);
+  delays_.add(rowReply_);
   // frame out
   joints_.clear();
   for (std::size_t c : binding_.channels) joints_.push_back(row.channels[c]);
@@ -81,7 +86,7 @@ bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
     colours = colour;
   }
   if (pacer_->atOutput(row.time, joints_, colours) == ipc::PaceAction::Stop) return false;
-  // the newest reply into the ipc outputs, once per reply
+  // the newest reply (at a frame time, the reply to this frame) into the ipc outputs, once
   const auto& reply = link_->lastReply();
   if (reply && reply->frameTime != appliedReply_) {
     appliedReply_ = reply->frameTime;

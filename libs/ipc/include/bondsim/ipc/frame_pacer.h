@@ -27,7 +27,8 @@ class FramePacer {
 
   /// At output time `t` (s) with the joint values (one per hello joint): if t is the next frame
   /// time (within 1e-9 relative), sends that frame, after waiting for its wall-clock moment
-  /// (realtime) and then waiting for its reply (fast). Frame times stepped over are skipped.
+  /// (realtime), and then waits for its reply (both modes, at most the viewer timeout), so
+  /// lastReply() answers that frame on return. Frame times stepped over are skipped.
   /// Any time, it takes the replies that have come. Stop once the viewer is lost under the stop
   /// policy. `colour` is the trace colour value sent with the frame (see
   /// SimulatorLink::sendFrame).
@@ -58,6 +59,7 @@ class FramePacer {
   std::optional<Clock::time_point> wallStart_;  // realtime: when the first frame went out
   double firstFrameTime_ = 0.0;                 // s
   std::uint64_t skipped_ = 0;
+  std::uint64_t late_ = 0;    // realtime: frames reached after their wall-clock moment
   double maxLateness_ = 0.0;  // s
 };
 

@@ -18,6 +18,7 @@ struct ProbeSource {
 
 /// How a model's top-level ipc block maps onto a viewer session.
 struct ViewerBinding {
+  std::string blockName;              ///< the ipc block's name, e.g. "Pipe"
   ipc::Hello hello;                   ///< model name, joint paths, probe paths
   std::vector<std::size_t> channels;  ///< per joint: its index among the model's channels
   std::vector<ProbeSource> probes;    ///< per ipc output element

@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bondsim/bondgraph/model.h"
+#include "bondsim/coupling/reply_delay.h"
 #include "bondsim/coupling/viewer_binding.h"
 #include "bondsim/dae/compiled_model.h"
 #include "bondsim/dae/simulation.h"
@@ -41,9 +43,10 @@ class ConnectCancelled : public std::runtime_error {
 };
 
 /// One run of a compiled model driving a viewer: binds the model's top-level ipc block, connects
-/// over libs/ipc, sends a frame at every frame time k / fps and copies the newest reply into the
-/// ipc block's outputs (sample and hold, so a reply shows one frame later). The solver must
-/// output on solverInterval() so that every frame time is an output time.
+/// over libs/ipc, sends a frame at every frame time k / fps, waits for its reply (realtime and
+/// fast alike) and copies it into the ipc block's outputs at once (sample and hold: the rows
+/// after t_k hold the reply to frame k, so the row at t_(k+1) lags it by one frame, never more).
+/// The solver must output on solverInterval() so that every frame time is an output time.
 class ViewerCoupling {
  public:
   /// Binds and connects. Throws std::runtime_error naming the ipc block when its properties do
@@ -64,6 +67,11 @@ class ViewerCoupling {
   /// At each solver output row: sends the frame when due and sets the ipc outputs of `system`
   /// from a new reply. False when the run must stop (viewer lost under the stop policy).
   bool atRow(const dae::OutputRow& row, dae::ModelDae& system);
+  /// The reply the last row given to atRow() held, with its delay in frames (rowReply().rowTime
+  /// is that row's time; NaN delay before the first reply).
+  const RowReply& rowReply() const { return rowReply_; }
+  /// The mean and largest delay over every row given to atRow() so far.
+  const ReplyDelayStats& delayStats() const { return delays_; }
   /// Waits for the replies still in flight, sends bye and closes the link; returns the counts.
   /// Safe to call twice (the second call returns the same counts).
   ipc::PacingStats finish();
@@ -84,7 +92,9 @@ class ViewerCoupling {
   std::unique_ptr<ipc::FramePacer> pacer_;
   ipc::PacingOptions pacing_;
   std::vector<double> joints_;  // joint values of the frame being sent, rad or m
-  double appliedReply_ = -1.0;  // frame time of the reply last copied into the model, s
+  double appliedReply_ = std::numeric_limits<double>::quiet_NaN();  // reply in the model, s
+  RowReply rowReply_;
+  ReplyDelayStats delays_;
   bool finished_ = false;
   ipc::PacingStats stats_;
 };
