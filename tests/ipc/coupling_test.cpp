@@ -65,6 +65,10 @@ TEST(CouplingBinding, MapsJointsAndProbesOfTheIpcBlock) {
   EXPECT_EQ(b.probes[1].probe, 0);
   EXPECT_EQ(b.probes[1].coordinate, 1);
   EXPECT_EQ(b.probes[2].probe, -1);  // the time stamp
+  EXPECT_EQ(b.probes[1].name, "Pipe.ty");
+  EXPECT_EQ(b.probes[1].entry, "tool.y");
+  EXPECT_EQ(b.probes[2].entry, "time");
+  EXPECT_EQ(b.blockName, "Pipe");
 }
 
 TEST(CouplingBinding, TheTraceColourInputIsNoJoint) {
@@ -194,6 +198,9 @@ TEST(CouplingRun, EveryFrameIsAnsweredAndHeldOneFrameLate) {
   EXPECT_EQ(c.rowReply().rowTime, 2.0);
   EXPECT_EQ(c.rowReply().replyTime, 1.95);
   EXPECT_EQ(c.rowReply().delayFrames, 1.0);
+  // the held values, as the model's ipc outputs got them: the fake probe is (x, y) of t = 1.95
+  ASSERT_EQ(c.rowReply().values.size(), 3u);
+  EXPECT_EQ(c.rowReply().values[2], 1.95);
   EXPECT_EQ(stats.framesLate, 0u);
   EXPECT_EQ(stats.framesSent, 41u);
   EXPECT_EQ(stats.repliesReceived, 41u);
@@ -210,6 +217,7 @@ TEST(CouplingRun, EveryFrameIsAnsweredAndHeldOneFrameLate) {
   const std::size_t tx = col("Back.tx"), x = col("Pipe.x"), tt = col("Back.tt");
   ASSERT_LT(std::max({tx, x, tt}), names.size());
   ASSERT_EQ(rows.size(), 41u);
+  EXPECT_EQ(c.rowReply().values[0], rows[39].channels[x]);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     EXPECT_EQ(rows[k].channels[tx], rows[k - 1].channels[x]) << k;
     EXPECT_NEAR(rows[k].channels[tt], rows[k - 1].time, 1e-12) << k;

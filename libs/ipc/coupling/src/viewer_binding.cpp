@@ -98,6 +98,8 @@ ViewerBinding bindToViewer(const bondgraph::Model& model, const dae::CompiledMod
   for (size_t i = 0; i < entries.size(); ++i) {
     ProbeSource src;
     src.external = i;
+    src.name = ipcBlock->name + "." + outputs[i];
+    src.entry = entries[i];
     const std::string& e = entries[i];
     if (e != "time") {
       const size_t dot = e.rfind('.');

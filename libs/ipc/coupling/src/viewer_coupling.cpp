@@ -75,6 +75,7 @@ bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
   rowReply_.rowTime = row.time;
   rowReply_.replyTime = appliedReply_;
   rowReply_.delayFrames = delayInFrames(row.time, appliedReply_, pacing_.fps);
+  rowReply_.values = held_;
   delays_.add(rowReply_);
   // frame out
   joints_.clear();
@@ -90,12 +91,14 @@ bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
   const auto& reply = link_->lastReply();
   if (reply && reply->frameTime != appliedReply_) {
     appliedReply_ = reply->frameTime;
+    held_.clear();
     for (const ProbeSource& p : binding_.probes) {
       const double v = p.probe < 0         ? reply->frameTime
                        : p.coordinate == 0 ? reply->probes[p.probe].x
                        : p.coordinate == 1 ? reply->probes[p.probe].y
                                            : reply->probes[p.probe].z;
       system.setExternalInput(p.external, v);
+      held_.push_back(v);
     }
   }
   return true;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace bondsim::coupling {
 
@@ -13,6 +14,9 @@ struct RowReply {
   double replyTime = std::numeric_limits<double>::quiet_NaN();
   /// (rowTime − replyTime) · fps, frames (whole at frame times); NaN before the first reply.
   double delayFrames = std::numeric_limits<double>::quiet_NaN();
+  /// The held ipc output values (ViewerBinding::probes order: probe coordinates in m, time
+  /// stamps in s); empty before the first reply.
+  std::vector<double> values;
 };
 
 /// How many frames a reply to the frame at `replyTime` (s, exactly k / fps) lags a row at

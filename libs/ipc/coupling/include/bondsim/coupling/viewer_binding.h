@@ -14,6 +14,8 @@ struct ProbeSource {
   std::size_t external = 0;  ///< the model's external input it feeds (ipc output element order)
   int probe = -1;            ///< index in the hello's probes, -1 for the time stamp
   int coordinate = 0;        ///< 0 x, 1 y, 2 z
+  std::string name;          ///< the output element, e.g. "Pipe.cx"
+  std::string entry;         ///< its `probes` entry, e.g. "Robotino/center.x" or "time"
 };
 
 /// How a model's top-level ipc block maps onto a viewer session.

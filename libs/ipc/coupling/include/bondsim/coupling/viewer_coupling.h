@@ -93,6 +93,7 @@ class ViewerCoupling {
   ipc::PacingOptions pacing_;
   std::vector<double> joints_;  // joint values of the frame being sent, rad or m
   double appliedReply_ = std::numeric_limits<double>::quiet_NaN();  // reply in the model, s
+  std::vector<double> held_;  // the ipc output values of that reply, binding_.probes order
   RowReply rowReply_;
   ReplyDelayStats delays_;
   bool finished_ = false;
