@@ -31,6 +31,7 @@ add_library(bondsim_modeller_app STATIC
   src/parameter_dialog.cpp
   src/port_edits.cpp
   src/plot_panel.cpp
+  src/probe_feedback.cpp
   src/run_dialog.cpp
   src/run_panel.cpp
   src/run_variables.cpp

@@ -249,6 +249,14 @@ bondsim_add_qtest(bondsim_connect_test
 target_compile_definitions(bondsim_connect_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim_connect_test bondsim3d)
 
+# the Probe feedback tab: the Robotino in realtime against a real bondsim3d --serve
+bondsim_add_qtest(bondsim_probe_feedback_test
+  SOURCES bondsim_probe_feedback_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS ipc e2e)
+target_compile_definitions(bondsim_probe_feedback_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim_probe_feedback_test bondsim3d)
+
 # the flagship from the GUI: the full 50 s Robotino run and its path plot
 bondsim_add_qtest(bondsim_robotino_test
   SOURCES bondsim_robotino_test.cpp

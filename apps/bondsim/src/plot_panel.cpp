@@ -9,6 +9,7 @@
 #include <map>
 
 #include "bondsim/ui/plot_widget.h"
+#include "probe_feedback.h"
 #include "variables_browser.h"
 
 namespace bondsim::modeller {
@@ -82,6 +83,7 @@ std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
   curves_.clear();
   named_.clear();
   chosenPlot_ = nullptr;
+  feedback_ = nullptr;
   // the last run's variables and its checked ones: a run of the same model keeps the choice
   std::vector<std::string> before, beforeAll;
   for (int v : chosen_) before.push_back(variables_[v].name);
@@ -226,13 +228,24 @@ void PlotPanel::addRows(const std::vector<dae::OutputRow>& rows) {
   }
 }
 
+void PlotPanel::addReplies(const std::vector<coupling::ProbeSource>& probes,
+                           const std::vector<coupling::RowReply>& replies) {
+  if (feedback_ == nullptr) {
+    feedback_ = new ProbeFeedback(times_, columns_, variables_, probes);
+    addTab(feedback_, tr("Probe feedback"));
+  }
+  feedback_->addReplies(replies);
+}
+
 void PlotPanel::refresh() {
   for (auto& [name, plot] : named_) plot->refresh();
+  if (feedback_ != nullptr) feedback_->refresh();
 }
 
 ui::PlotWidget* PlotPanel::plot(const QString& name) const {
   for (const auto& [n, p] : named_)
     if (n == name) return p;
+  if (feedback_ != nullptr && name == "Probe feedback") return feedback_->plot();
   return nullptr;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "bondsim/coupling/reply_delay.h"
+#include "bondsim/coupling/viewer_binding.h"
 #include "bondsim/dae/simulation.h"
 #include "display_info.h"
 #include "output_pairs.h"
@@ -17,6 +19,7 @@ class PlotWidget;
 namespace bondsim::modeller {
 
 class ModelDocument;
+class ProbeFeedback;
 class VariablesBrowser;
 
 /// The plots of a run: one tab per display (an x-t plot draws each input against time, an x-y
@@ -41,9 +44,16 @@ class PlotPanel : public QTabWidget {
                     const std::vector<OutputPlace>& places = {});
   /// Adds rows to the plots (call refresh() to draw them).
   void addRows(const std::vector<dae::OutputRow>& rows);
+  /// Connected runs: the replies held by the rows just added (one per row, in order); the
+  /// first call adds the "Probe feedback" tab over the ipc outputs `probes`.
+  void addReplies(const std::vector<coupling::ProbeSource>& probes,
+                  const std::vector<coupling::RowReply>& replies);
+  /// The "Probe feedback" tab of a connected run; nullptr before its first reply.
+  ProbeFeedback* probeFeedback() const { return feedback_; }
   /// Draws the points added since the last refresh.
   void refresh();
-  /// The plot of a display (by hierarchical or channel prefix) or "outputs"; nullptr if none.
+  /// The plot of a display (by hierarchical or channel prefix), "outputs" or "Probe feedback";
+  /// nullptr if none.
   ui::PlotWidget* plot(const QString& name) const;
   /// Every plot, in tab order.
   std::vector<ui::PlotWidget*> plots() const;
@@ -71,6 +81,7 @@ class PlotPanel : public QTabWidget {
   std::vector<std::vector<double>> columns_;  ///< every row's value of each variable
   std::vector<int> chosen_;                   ///< the variables in the "outputs" plot, in order
   ui::PlotWidget* chosenPlot_ = nullptr;      ///< the "outputs" plot
+  ProbeFeedback* feedback_ = nullptr;         ///< the "Probe feedback" tab, when connected
 };
 
 }  // namespace bondsim::modeller

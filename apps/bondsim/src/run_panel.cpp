@@ -129,9 +129,11 @@ void RunPanel::stop() {
 
 void RunPanel::drain() {
   if (worker_ == nullptr || !plotsReady_) return;
-  const auto rows = worker_->takeRows();
+  std::vector<coupling::RowReply> replies;
+  const auto rows = worker_->takeRows(&replies);
   if (rows.empty()) return;
   plots_->addRows(rows);
+  if (!replies.empty()) plots_->addReplies(worker_->probeSources(), replies);
   plots_->refresh();
   const double end = worker_->options().endTime;
   progress_->setValue(static_cast<int>(std::clamp(rows.back().time / end, 0.0, 1.0) * 1000));

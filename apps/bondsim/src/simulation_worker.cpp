@@ -22,11 +22,18 @@ SimulationWorker::SimulationWorker(const bondgraph::Model& model, dae::SolverOpt
       options_(std::move(options)),
       viewer_(std::move(viewer)) {}
 
-std::vector<dae::OutputRow> SimulationWorker::takeRows() {
+std::vector<dae::OutputRow> SimulationWorker::takeRows(std::vector<coupling::RowReply>* replies) {
   std::lock_guard lock(mutex_);
   std::vector<dae::OutputRow> rows;
   rows.swap(rows_);
+  if (replies != nullptr) replies->swap(replies_);
+  replies_.clear();
   return rows;
+}
+
+std::vector<coupling::ProbeSource> SimulationWorker::probeSources() const {
+  std::lock_guard lock(mutex_);
+  return probes_;
 }
 
 std::vector<std::string> SimulationWorker::channelNames() const {
@@ -39,8 +46,9 @@ std::vector<std::string> SimulationWorker::outputNames() const {
   return outputs_;
 }
 
-bool SimulationWorker::push(const dae::OutputRow& row) {
+bool SimulationWorker::push(const dae::OutputRow& row, const coupling::RowReply* reply) {
   std::lock_guard lock(mutex_);
+  if (reply != nullptr) replies_.push_back(*reply);
   if (outputRows_ == 0) startTime_ = row.time;
   lastTime_ = row.time;
   lastEnergy_ = row.energy;
@@ -91,6 +99,10 @@ void SimulationWorker::run() {
         throw std::runtime_error(
             connectFailure(e, channel, std::chrono::duration<double>(o.connectTimeout).count()));
       }
+      {
+        std::lock_guard lock(mutex_);
+        probes_ = link->binding().probes;
+      }
       Q_EMIT linkStateChanged(connectedMessage(*link, o));
       solver.outputInterval = link->solverInterval(options_.outputInterval);
     }
@@ -103,7 +115,7 @@ void SimulationWorker::run() {
                                           if (!coupling::onOutputGrid(row.time, h, solver.endTime))
                                             return true;
                                         }
-                                        return push(row);
+                                        return push(row, link ? &link->rowReply() : nullptr);
                                       });
   } catch (const dae::NonfiniteValueError& e) {
     error_ = std::string("the run stopped: ") + e.what();

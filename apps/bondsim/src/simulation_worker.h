@@ -32,8 +32,11 @@ class SimulationWorker : public QThread {
                    QObject* parent = nullptr);
   /// Asks the run to stop at the next output row.
   void stop() { stopRequested_ = true; }
-  /// The rows produced since the last call (on the output grid only, also when connected).
-  std::vector<dae::OutputRow> takeRows();
+  /// The rows produced since the last call (on the output grid only, also when connected);
+  /// with `replies`, a connected run also gives the viewer reply each of them held.
+  std::vector<dae::OutputRow> takeRows(std::vector<coupling::RowReply>* replies = nullptr);
+  /// A connected run's ipc outputs (valid once connected; empty otherwise).
+  std::vector<coupling::ProbeSource> probeSources() const;
   /// Channel names (valid once built()).
   std::vector<std::string> channelNames() const;
   /// Named outputs (valid once built()).
@@ -67,7 +70,7 @@ class SimulationWorker : public QThread {
   void run() override;
 
  private:
-  bool push(const dae::OutputRow& row);
+  bool push(const dae::OutputRow& row, const coupling::RowReply* reply = nullptr);
 
   bondgraph::Model model_;
   dae::SolverOptions options_;
@@ -76,6 +79,8 @@ class SimulationWorker : public QThread {
   std::atomic<bool> built_{false};
   mutable std::mutex mutex_;
   std::vector<dae::OutputRow> rows_;
+  std::vector<coupling::RowReply> replies_;    ///< connected: the reply each row held
+  std::vector<coupling::ProbeSource> probes_;  ///< connected: the ipc outputs
   long outputRows_ = 0;  ///< rows on the output grid (a connected run's solver grid is finer)
   std::vector<std::string> channels_, outputs_;
   dae::SimulationResult result_;
