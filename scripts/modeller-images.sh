@@ -39,4 +39,10 @@ trap 'kill "$viewer" 2>/dev/null || true' EXIT
 shot modeller_robotino_connected.png models/robotino/robotino.bgm --build --run --connect "$pipe" \
   --fps 20 --pace fast --plot Viewer --size 1600x1000
 wait "$viewer" || true
+# the probe feedback: the centre probe against the model's Xc, in realtime (one frame of delay)
+"$bondsim3d" --serve "$pipe" --sessions 1 --size 320x240 models/robotino/Projects/Robotino.xml &
+viewer=$!
+shot modeller_probe_feedback.png models/robotino/robotino.bgm --build --run --connect "$pipe" \
+  --fps 20 --pace realtime --plot "Probe feedback" --size 1600x1000
+wait "$viewer" || true
 trap - EXIT

@@ -79,7 +79,7 @@ class ProbeFeedbackTest : public QObject {
     // the pair chosen at first: the centre probe's x against the model's Xc
     const auto& series = feedback->plot()->data().series;
     QCOMPARE(series.size(), std::size_t(2));
-    QCOMPARE(series[0].name, std::string("Pipe.cx (viewer: Robotino/center.x)"));
+    QCOMPARE(series[0].name, std::string("Pipe.cx (viewer)"));
     QCOMPARE(series[1].name, std::string("Xc (model)"));
     QCOMPARE(series[0].unit, std::string("m"));
     QCOMPARE(feedback->plot()->data().title,

@@ -59,8 +59,9 @@ ProbeFeedback::ProbeFeedback(const std::vector<double>& times,
   row->addWidget(new QLabel(tr("against the model's:")));
   row->addWidget(modelBox_);
   row->addStretch(1);
-  row->addWidget(delayLabel_);
   layout->addLayout(row);
+  delayLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(delayLabel_);
   layout->addWidget(plot_, 1);
   connect(probeBox_, &QComboBox::currentIndexChanged, this, &ProbeFeedback::rebuild);
   connect(modelBox_, &QComboBox::currentIndexChanged, this, &ProbeFeedback::rebuild);
@@ -103,7 +104,7 @@ void ProbeFeedback::rebuild() {
     const auto& probe = probes_[static_cast<std::size_t>(p)];
     const auto& var = variables_[static_cast<std::size_t>(v)];
     data.title = probe.name + " from the viewer against " + var.name + " of the model";
-    ui::PlotSeries back{probe.name + " (viewer: " + probe.entry + ")", {}, {}};
+    ui::PlotSeries back{probe.name + " (viewer)", {}, {}};
     back.unit = probe.probe >= 0 ? "m" : "s";
     ui::PlotSeries own{var.name + " (model)", {}, {}};
     own.unit = var.unit;
