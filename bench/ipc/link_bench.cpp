@@ -1,7 +1,8 @@
 // bench_ipc_link: a whole connected session through the session layer, fast (lock-step) pacing:
 // hello, binding, 1000 frames of 12 joints answered with 4 probes, bye. A forked child runs a
 // ViewerLink that answers at once (no rendering). Prints the wall time per session and the
-// median and p99 round trip beside the goals (10 s, 50 µs). Numbers only: nothing is asserted.
+// median and p99 round trip beside the goals (10 s, 50 µs); then realtime sessions at 200 FPS
+// and which reply is held after each frame. Numbers only: nothing is asserted.
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -91,6 +93,50 @@ void BM_FastSession1000Frames(benchmark::State& state) {
 
 BENCHMARK(BM_FastSession1000Frames)->Iterations(5)->Unit(benchmark::kMillisecond);
 
+// realtime: 200 frames at 200 FPS (1 s of wall time each). After each frame's atOutput the bench
+// notes how many frames the held reply is behind the frame just sent (0: its own reply) and how
+// much longer than 1 s the session took. Only the pacer's public calls are used, so the same
+// file measures an older FramePacer too.
+constexpr int kRealtimeFrames = 200;
+constexpr double kRealtimeFps = 200.0;
+std::vector<double> gRealtimeSeconds;     // wall time of each realtime session, s
+std::vector<long> gHeldBehind;            // per frame: frames between it and the reply held
+std::vector<double> gRealtimeRoundTrips;  // s
+
+void BM_RealtimeSession200Frames(benchmark::State& state) {
+  ipc::Hello hello{"bench", 0, benchScene().joints, benchScene().probes, "", "", 0.0, 0.0};
+  std::vector<double> values(kJoints, 0.0);
+  for (auto _ : state) {
+    try {
+      ipc::SimulatorLink link = ipc::SimulatorLink::connect(gChannel, hello, milliseconds(5000));
+      ipc::FramePacer pacer(link, ipc::PacingOptions{kRealtimeFps, ipc::PacingMode::Realtime,
+                                                     ipc::ViewerLossPolicy::Stop});
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 0; k < kRealtimeFrames; ++k) {
+        const double t = ipc::frameTime(k, kRealtimeFps);
+        for (int j = 0; j < kJoints; ++j) values[j] = t + 0.001 * j;
+        if (pacer.atOutput(t, values) == ipc::PaceAction::Stop) {
+          state.SkipWithError(link.lostReason().c_str());
+          return;
+        }
+        const auto& reply = link.lastReply();
+        gHeldBehind.push_back(reply ? k - std::lround(reply->frameTime * kRealtimeFps) : k + 1);
+      }
+      gRealtimeSeconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      (void)pacer.finish();
+      link.close();
+      gRealtimeRoundTrips.insert(gRealtimeRoundTrips.end(), link.roundTrips().begin(),
+                                 link.roundTrips().end());
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+}
+
+BENCHMARK(BM_RealtimeSession200Frames)->Iterations(3)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,6 +161,21 @@ int main(int argc, char** argv) {
               session * 1e3, session / 10.0);
   std::printf("  round trip: median %6.1f µs (goal <= 50 µs: %4.2f of it), p99 %6.1f µs\n", median,
               median / 50.0, p99);
+  if (!gRealtimeSeconds.empty()) {
+    std::sort(gRealtimeSeconds.begin(), gRealtimeSeconds.end());
+    long behind[3] = {0, 0, 0};  // 0, 1, 2 or more frames
+    for (const long b : gHeldBehind) ++behind[std::clamp(b, 0L, 2L)];
+    std::printf("\nrealtime session, %d frames at %.0f FPS, %zu sessions:\n", kRealtimeFrames,
+                kRealtimeFps, gRealtimeSeconds.size());
+    std::printf("  wall time per session: median %7.1f ms (ideal %.1f ms)\n",
+                gRealtimeSeconds[gRealtimeSeconds.size() / 2] * 1e3,
+                (kRealtimeFrames - 1) / kRealtimeFps * 1e3);
+    std::printf("  round trip: median %6.1f µs, p99 %6.1f µs\n",
+                ipc::quantile(gRealtimeRoundTrips, 0.5) * 1e6,
+                ipc::quantile(gRealtimeRoundTrips, 0.99) * 1e6);
+    std::printf("  reply held after sending frame k: its own %ld, frame k-1 %ld, older %ld\n",
+                behind[0], behind[1], behind[2]);
+  }
   benchmark::Shutdown();
   return gSessionSeconds.empty() ? 1 : 0;
 }
