@@ -95,6 +95,29 @@ TEST(CliConnect, RealtimeRowsLagTheirRepliesByOneFrameAndTheCsvSaysSo) {
   }
 }
 
+// rows between frames hold the reply of the frame before them: half a frame at 0.025 s
+TEST(CliConnect, RowsBetweenFramesLagTheirRepliesLess) {
+  const std::string channel = channelFor("between");
+  const Viewer viewer = startViewer(channel);
+  const std::string csv = kOut + "/" + channel + ".csv";
+  const auto r = runProcess(
+      BONDSIM_CLI, {"run", kModel, "--connect", channel, "--fps", "20", "--pace", "realtime",
+                    "--output-interval", "0.025", "--viewer-timeout", "30", "--out", csv});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(waitProcessFor(viewer.pid, 30), 0);
+  EXPECT_NE(r.output.find("probe reply delay in frames: mean 0.75, max 1 (80 rows; column "
+                          "Pipe.delay_frames)"),
+            std::string::npos)
+      << r.output;
+  const auto cells = readCsvCells(csv);
+  ASSERT_EQ(cells.size(), 82u);
+  EXPECT_EQ(cells[1][7], "nan");
+  for (size_t k = 2; k < cells.size(); ++k) {
+    const double delay = std::stod(cells[k][7]);
+    EXPECT_NEAR(delay, k % 2 == 0 ? 0.5 : 1.0, 1e-9) << k;  // row k - 1 is at (k - 1) / 40 s
+  }
+}
+
 TEST(CliConnect, UnknownJointIsRefusedOnBothSides) {
   const std::string channel = channelFor("misnamed");
   const std::string model = kOut + "/" + channel + ".bgm";

@@ -99,6 +99,7 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     std::vector<double> lastEnergy;
     // connected: how many frames the reply each row holds lags it (nan before the first)
     if (session) header.push_back(session->binding().blockName + ".delay_frames");
+    coupling::ReplyDelayStats delays;  // over the CSV's rows
     // refuse an output path that cannot be replaced before the run, not after it
     if (!options.plot.empty()) (void)files::resolveOutputPath(options.plot);
     if (!options.csv.empty()) csv = std::make_unique<CsvWriter>(options.csv, header);
@@ -117,7 +118,10 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
           row.insert(row.end(), r.channels.begin(), r.channels.end());
           row.insert(row.end(), r.outputs.begin(), r.outputs.end());
           for (const std::size_t i : energyColumns) row.push_back(r.energy[i]);
-          if (session) row.push_back(session->rowReply().delayFrames);
+          if (session) {
+            row.push_back(session->rowReply().delayFrames);
+            delays.add(session->rowReply());
+          }
           lastEnergy = r.energy;
           if (csv) csv->addRow(row);
           if (!options.plot.empty()) plot.add(r);
@@ -141,7 +145,7 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
       const auto stats = session->finish();
       if (!options.quiet) {
         err << "bondsim-cli: " << ipc::summary(stats) << "\n";
-        const auto& d = session->delayStats();
+        const auto& d = delays;
         err << "bondsim-cli: probe reply delay in frames: mean "
             << formatCsvNumber(std::round(d.meanFrames() * 1000) / 1000) << ", max "
             << formatCsvNumber(d.maxFrames()) << " (" << d.rows() << " rows; column "
