@@ -71,6 +71,12 @@ double ViewerCoupling::solverInterval(double h) const {
 }
 
 bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
+  // the row was computed with the reply applied before it
+  rowReply_.rowTime = row.time;
+  rowReply_.replyTime = appliedReply_;
+  rowReply_.delayFrames = delayInFrames(row.time, appliedReply_, pacing_.fps);
+  rowReply_.values = held_;
+  delays_.add(rowReply_);
   // frame out
   joints_.clear();
   for (std::size_t c : binding_.channels) joints_.push_back(row.channels[c]);
@@ -81,16 +87,18 @@ bool ViewerCoupling::atRow(const dae::OutputRow& row, dae::ModelDae& system) {
     colours = colour;
   }
   if (pacer_->atOutput(row.time, joints_, colours) == ipc::PaceAction::Stop) return false;
-  // the newest reply into the ipc outputs, once per reply
+  // the newest reply (at a frame time, the reply to this frame) into the ipc outputs, once
   const auto& reply = link_->lastReply();
   if (reply && reply->frameTime != appliedReply_) {
     appliedReply_ = reply->frameTime;
+    held_.clear();
     for (const ProbeSource& p : binding_.probes) {
       const double v = p.probe < 0         ? reply->frameTime
                        : p.coordinate == 0 ? reply->probes[p.probe].x
                        : p.coordinate == 1 ? reply->probes[p.probe].y
                                            : reply->probes[p.probe].z;
       system.setExternalInput(p.external, v);
+      held_.push_back(v);
     }
   }
   return true;
