@@ -34,6 +34,7 @@ bondsim_add_gtest(dae_compiler_tests
     index_reduction_test.cpp
     algebraic_loops_test.cpp
     compiler_scaling_test.cpp
+    live_parameter_test.cpp
   LIBS bondsim::dae bondsim::expr bondsim::bondgraph
   LABELS unit)
 # the scaling test drives the output partition, a detail of the compiler, directly

@@ -250,6 +250,14 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   d.externalBase = slots.size();
   for (const auto& s : sys.externals) slots.add(s);
   d.externalNames = sys.externals;
+  d.liveBase = slots.size();
+  for (const auto& name : sys.liveParameters) {
+    slots.add(compiler::liveSlotName(name));
+    d.liveNames.push_back(name);
+    for (const auto& p : sys.parameters) {
+      if (p.name == name) d.liveInitial.push_back(p.value);
+    }
+  }
   // energy accounting (docs/energy.md): its integrals join the quadratures, 0 at the start
   const compiler::EnergyAccount energy =
       options.energy ? compiler::energyAccount(sys) : compiler::EnergyAccount{};
@@ -423,6 +431,7 @@ CompiledModel compileModel(const bondgraph::Model& model, const CompileOptions& 
   info.channels = d.channelNames;
   info.outputs = d.outputNames;
   info.parameters = sys.parameters;
+  info.liveParameters = d.liveNames;
   info.energy = energy.columns;
   info.causality = compiler::assignCausality(causalStructure, sys.bonds, indexReduction.dummyStates,
                                              indexReduction.dummyComponents);

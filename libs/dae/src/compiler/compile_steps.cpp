@@ -32,6 +32,9 @@ std::vector<Expr> resolveOutputs(const bondgraph::Model& model, const FlatSystem
       if (v == "t") return std::optional<Expr>(Expr::variable("t"));
       auto it = sys.names.find(v);
       if (it != sys.names.end()) return std::optional<Expr>(it->second);
+      for (const auto& live : sys.liveParameters) {
+        if (live == v) return std::optional<Expr>(Expr::variable(liveSlotName(v)));
+      }
       for (const auto& p : sys.parameters) {
         if (p.name == v) return std::optional<Expr>(Expr::constant(p.value));
       }

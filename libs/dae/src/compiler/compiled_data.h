@@ -27,8 +27,8 @@ struct CompiledEvent {
   std::string component;  ///< the component whose equation holds it
 };
 
-/// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc,
-/// quadratures, integrators of time alone].
+/// Everything a run needs, index-addressed. Slots: [w (N), w' (N), t, cj, discrete, ipc, live
+/// parameters, quadratures, integrators of time alone].
 struct CompiledData {
   std::size_t n = 0;                           ///< unknowns N
   std::size_t states = 0;                      ///< differential unknowns (first in w)
@@ -45,6 +45,9 @@ struct CompiledData {
   std::size_t externalBase = 0;                ///< first ipc slot
   std::vector<std::string> externalNames;      ///< ipc output signals
   std::vector<bool> externalRestarts;          ///< per ipc signal: F or an event reads it
+  std::size_t liveBase = 0;                    ///< first live-parameter slot
+  std::vector<std::string> liveNames;          ///< live parameters (CompileOptions order)
+  std::vector<double> liveInitial;             ///< their values at the start
   std::size_t quadratureBase = 0;              ///< first quadrature slot
   std::vector<std::string> quadratureNames;    ///< integrators with error-control off, apart
   std::vector<double> quadratureInitial;       ///< their start values

@@ -63,6 +63,13 @@ class ElementBuilder {
     const std::string* value = text(property);
     if (value == nullptr) return fallback;
     const Expr e = relation(*value, property);
+    for (const auto& v : expr::freeVariables(e)) {
+      if (isLiveSlot(v))
+        fail(el_.origin, "property '" + property +
+                             "' needs a number fixed before the run, so "
+                             "parameter '" +
+                             v.substr(4) + "' cannot be live");
+    }
     if (!expr::freeVariables(e).empty())
       fail(el_.origin, "property '" + property + "' must be constant");
     return expr::evaluateTree(e, expr::SlotMap(), {});

@@ -76,6 +76,7 @@ struct FlatSystem {
   std::map<std::string, expr::Expr> names;          ///< hierarchical name -> expression (outputs)
   std::vector<FlatChannel> channels;                ///< display / ipc inputs
   std::vector<std::string> externals;               ///< ipc output signal slots, value 0 at start
+  std::vector<std::string> liveParameters;          ///< live parameters, CompileOptions order
   std::vector<ParameterValue> parameters;           ///< resolved parameters
   std::vector<FlatDerivative> derivatives;          ///< differentiator placeholders
   std::vector<FlatBond> bonds;                      ///< every scalar power bond
@@ -103,6 +104,16 @@ struct FlatSystem {
         {std::move(residual), component, std::move(what), differential, std::move(origin)});
   }
 };
+
+/// Name of the runtime slot of live parameter `name` (CompileOptions::liveParameters).
+inline std::string liveSlotName(const std::string& name) {
+  return "par:" + name;
+}
+
+/// True if `variable` is the slot of a live parameter.
+inline bool isLiveSlot(const std::string& variable) {
+  return variable.rfind("par:", 0) == 0;
+}
 
 /// Name of the derivative slot of state `name`.
 inline std::string derivativeName(const std::string& name) {

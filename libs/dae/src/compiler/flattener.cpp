@@ -143,6 +143,7 @@ FlatSystem flatten(const bondgraph::Model& model, const CompileOptions& options)
     if (shortCount[c.shortName] > 1) c.shortName = c.fullName;
   }
   for (const auto& scope : walk.scopes) scope.collect(sys.parameters);
+  sys.liveParameters = options.liveParameters;
   return sys;
 }
 

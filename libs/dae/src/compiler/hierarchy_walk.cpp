@@ -2,6 +2,7 @@
 
 #include <bondsim/bondgraph/connection_rules.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -64,6 +65,9 @@ class Walker {
       (void)value;
       if (!usedOverrides_.count(key)) fail(top, "unknown parameter '" + key + "' in --set");
     }
+    for (const auto& key : options_.liveParameters) {
+      if (!usedLive_.count(key)) fail(top, "unknown live parameter '" + key + "'");
+    }
     return std::move(walk_);
   }
 
@@ -71,6 +75,11 @@ class Walker {
   void applyOverrides(ParameterScope& scope) {
     for (const auto& name : scope.names()) {
       const std::string key = join(scope.path(), name);
+      const auto& live = options_.liveParameters;
+      if (std::find(live.begin(), live.end(), key) != live.end()) {
+        scope.makeLive(name, liveSlotName(key));
+        usedLive_.insert(key);
+      }
       auto it = options_.parameterOverrides.find(key);
       if (it == options_.parameterOverrides.end()) continue;
       scope.fix(name, it->second);
@@ -276,6 +285,7 @@ class Walker {
   std::map<std::string, int> terminalIndex_;
   std::map<std::string, const std::vector<PortSpec>*> portsOf_;
   std::set<std::string> usedOverrides_;
+  std::set<std::string> usedLive_;
   std::vector<std::string> chain_;
 };
 

@@ -264,6 +264,14 @@ IndexReduction reduceIndex(FlatSystem& sys, ReducedSystem& reduced, std::vector<
   std::vector<Expr> derivatives;
   for (const std::size_t i : differentiated) {
     for (const auto& v : expr::freeVariables(lowered[i])) {
+      if (isLiveSlot(v)) {
+        const auto& origin = sys.equations[reduced.equations[i]];
+        fail(origin.origin,
+             "parameter '" + v.substr(4) +
+                 "' cannot be live: index reduction differentiates the constraint '" +
+                 rowName(sys, reduced, i) +
+                 "' that reads it, and a change would make the states jump");
+      }
       if (derivativeOf.count(v)) {
         const auto& origin = sys.equations[reduced.equations[i]];
         fail(origin.origin, "the constraint '" + rowName(sys, reduced, i) +

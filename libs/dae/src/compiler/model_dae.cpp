@@ -34,6 +34,8 @@ bool allFinite(std::span<const double> values) {
 
 ModelDae::ModelDae(const CompiledModel& model)
     : model_(model), slots_(model.data().slotCount, 0.0) {
+  std::copy(model.data().liveInitial.begin(), model.data().liveInitial.end(),
+            slots_.begin() + static_cast<long>(model.data().liveBase));
   scratch_.resize(std::max({model.data().arguments.outputCount(),
                             model.data().startValues.outputCount(), std::size_t{1}}));
   const auto& d = model.data();
@@ -472,6 +474,37 @@ void ModelDae::setExternalInput(std::size_t i, double value) {
   if (i >= externalInputCount()) throw std::out_of_range("no ipc input " + std::to_string(i));
   double& slot = slots_[model_.data().externalBase + i];
   if (slot != value && model_.data().externalRestarts[i]) inputChanged_ = true;
+  slot = value;
+}
+
+std::size_t ModelDae::liveParameterCount() const {
+  return model_.data().liveNames.size();
+}
+
+const std::string& ModelDae::liveParameterName(std::size_t i) const {
+  return model_.data().liveNames.at(i);
+}
+
+std::size_t ModelDae::liveParameterIndex(const std::string& name) const {
+  const auto& names = model_.data().liveNames;
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::out_of_range("'" + name + "' is not a live parameter");
+  return static_cast<std::size_t>(it - names.begin());
+}
+
+double ModelDae::liveParameter(std::size_t i) const {
+  if (i >= liveParameterCount()) throw std::out_of_range("no live parameter " + std::to_string(i));
+  return slots_[model_.data().liveBase + i];
+}
+
+void ModelDae::setLiveParameter(std::size_t i, double value) {
+  if (i >= liveParameterCount()) throw std::out_of_range("no live parameter " + std::to_string(i));
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument("live parameter '" + liveParameterName(i) + "' cannot be set to " +
+                                detail::formatNumber(value));
+  }
+  double& slot = slots_[model_.data().liveBase + i];
+  if (slot != value) inputChanged_ = true;
   slot = value;
 }
 

@@ -47,6 +47,38 @@ void ParameterScope::fix(const std::string& name, double value) {
   entries_.at(name).value = value;
 }
 
+void ParameterScope::makeLive(const std::string& name, const std::string& slot) {
+  entries_.at(name).liveSlot = slot;
+}
+
+std::optional<expr::Expr> ParameterScope::lookupExpression(const std::string& name) const {
+  auto it = entries_.find(name);
+  if (it != entries_.end()) return expression(name, it->second);
+  if (parent_ != nullptr) return parent_->lookupExpression(name);
+  return std::nullopt;
+}
+
+expr::Expr ParameterScope::expression(const std::string& name, Entry& entry) const {
+  if (entry.expression) return *entry.expression;
+  if (!entry.liveSlot.empty()) {
+    evaluate(name, entry);  // its start value, and its own errors first
+    entry.expression = expr::Expr::variable(entry.liveSlot);
+    return *entry.expression;
+  }
+  const double value = evaluate(name, entry);
+  // a parameter computed from a live one follows it
+  const expr::Expr parsed = expr::parse(entry.text);
+  bool live = false;
+  const ParameterScope& scope = *entry.evaluatedIn;
+  const expr::Expr over = expr::substituteWith(parsed, [&](const std::string& v) {
+    std::optional<expr::Expr> e = scope.lookupExpression(v);
+    live = live || !expr::freeVariables(*e).empty();
+    return e;
+  });
+  entry.expression = live ? expr::simplify(over) : expr::Expr::constant(value);
+  return *entry.expression;
+}
+
 std::optional<double> ParameterScope::lookup(const std::string& name) const {
   auto it = entries_.find(name);
   if (it != entries_.end()) return evaluate(name, it->second);
@@ -89,9 +121,9 @@ expr::Expr resolveExpression(const std::string& text, const std::string& propert
     auto it = local.find(v);
     if (it != local.end()) return std::optional<expr::Expr>(it->second);
     if (v == "t") return std::optional<expr::Expr>(expr::Expr::variable("t"));
-    std::optional<double> value = scope.lookup(v);
+    std::optional<expr::Expr> value = scope.lookupExpression(v);
     if (!value) fail(origin, what + ": unknown name '" + v + "'");
-    return std::optional<expr::Expr>(expr::Expr::constant(*value));
+    return value;
   });
   return expr::simplify(resolved);
 }

@@ -26,6 +26,12 @@ class ParameterScope {
   bool declares(const std::string& name) const;
   /// Replaces the value of a declared parameter by a fixed number (`--set`).
   void fix(const std::string& name, double value);
+  /// Makes a declared parameter live: expressions read it as the variable `slot` (a runtime
+  /// slot, CompileOptions::liveParameters), and so does every parameter computed from it.
+  void makeLive(const std::string& name, const std::string& slot);
+  /// The value of `name` as an expression: a constant, or over the live slots it depends on;
+  /// nullopt when nobody declares it.
+  std::optional<expr::Expr> lookupExpression(const std::string& name) const;
   /// The value of `name` here or in an enclosing scope; nullopt when nobody declares it.
   std::optional<double> lookup(const std::string& name) const;
   /// Every parameter of this scope, evaluated, appended to `out` with hierarchical names.
@@ -42,9 +48,12 @@ class ParameterScope {
     const ParameterScope* evaluatedIn = nullptr;
     Origin origin;
     std::optional<double> value;
+    std::optional<expr::Expr> expression;  // over live slots; set once computed
+    std::string liveSlot;                  // non-empty: a live parameter
     bool evaluating = false;
   };
   double evaluate(const std::string& name, Entry& entry) const;
+  expr::Expr expression(const std::string& name, Entry& entry) const;
 
   const ParameterScope* parent_;
   std::string path_;
@@ -54,7 +63,8 @@ class ParameterScope {
 };
 
 /// Parses `text` of property `property`, resolving names through `local` first (inputs,
-/// locals, t), then `scope`'s parameters (folded to constants); simplified. Errors name the
+/// locals, t), then `scope`'s parameters (folded to constants, live ones as their slots);
+/// simplified. Errors name the
 /// component, the property and the name, or the parse column.
 expr::Expr resolveExpression(const std::string& text, const std::string& property,
                              const std::map<std::string, expr::Expr>& local,

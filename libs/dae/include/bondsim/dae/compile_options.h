@@ -32,6 +32,12 @@ struct CompileOptions {
   /// Parameter overrides (`--set NAME=VALUE`): a top-document name such as "m", or a dotted
   /// path such as "Chassis.m" for a parameter inside component Chassis. Unknown names are errors.
   std::map<std::string, double> parameterOverrides;
+  /// Live parameters (names as parameterOverrides takes them): compiled as runtime slots, not
+  /// folded into the tapes, so that ModelDae::setLiveParameter changes one during a run without a
+  /// recompile (the solver restarts there, docs/modelling-semantics.md "Live parameters"). A
+  /// parameter that fixes a number before the run (a start value, a tolerance) or that index
+  /// reduction differentiates is refused with an error naming it. Unknown names are errors.
+  std::vector<std::string> liveParameters;
   /// Library look-up for word models with a `reference`; may be empty when none is used.
   DefinitionResolver resolver;
 };

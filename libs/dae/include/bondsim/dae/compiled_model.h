@@ -103,6 +103,7 @@ struct ModelInfo {
   std::vector<std::string> channels;          ///< display / ipc channel names, CSV order
   std::vector<std::string> outputs;           ///< named outputs, CSV order
   std::vector<ParameterValue> parameters;     ///< every parameter with its final value
+  std::vector<std::string> liveParameters;    ///< CompileOptions::liveParameters, runtime slots
   std::vector<PassTiming> passes;             ///< the compiler's passes, in order
   std::vector<PortCausality> causality;       ///< both ends (and word-model ports) of every bond
   std::vector<AlgebraicLoop> algebraicLoops;  ///< on the system as flattened, largest first

@@ -85,7 +85,7 @@ class ModelDae : public DaeSystem {
                       std::span<double> wdot) override;
   /// True if a held sign or relation mode differs from its right limit at (t, w, w').
   bool eventDue(double t, std::span<const double> w, std::span<const double> wdot) const override;
-  /// True once after setExternalInput changed a value.
+  /// True once after setExternalInput or setLiveParameter changed a value.
   bool takeInputChange() override;
 
   /// Display channel values (channelNames order) at (t, w, w').
@@ -103,6 +103,18 @@ class ModelDae : public DaeSystem {
   const std::string& externalInputName(std::size_t i) const;
   /// Sets ipc output signal i, held until changed; a change makes the solver restart there.
   void setExternalInput(std::size_t i, double value);
+  /// Number of live parameters (CompileOptions::liveParameters).
+  std::size_t liveParameterCount() const;
+  /// Hierarchical name of live parameter i, e.g. "Chassis.m".
+  const std::string& liveParameterName(std::size_t i) const;
+  /// Index of the live parameter named `name`; throws std::out_of_range naming it if none.
+  std::size_t liveParameterIndex(const std::string& name) const;
+  /// The value live parameter i holds now (its model value until set) [its units].
+  double liveParameter(std::size_t i) const;
+  /// Sets live parameter i, held until changed. Called from the row callback, a change takes
+  /// effect from that output time on: the solver restarts there with consistent values
+  /// (takeInputChange). Throws std::invalid_argument naming it for a non-finite value.
+  void setLiveParameter(std::size_t i, double value);
   /// The start time initialValues() evaluates at (default 0) [s].
   void setStartTime(double t0);
   /// Roots handled so far (onRoot calls that changed a discrete state).
