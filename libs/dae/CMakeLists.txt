@@ -14,6 +14,7 @@ bondsim_add_library(dae
     src/ida_linear_solver.cpp
     src/ida_run.cpp
     src/ida_stepwise_run.cpp
+    src/parameter_changes.cpp
     src/quadrature_rule.cpp
     src/gauss_kronrod.cpp
     src/time_signals.cpp

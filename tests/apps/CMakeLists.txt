@@ -73,6 +73,13 @@ bondsim_add_gtest(cli_energy_test
 target_compile_definitions(cli_energy_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_energy_test bondsim-cli)
 
+bondsim_add_gtest(cli_change_test
+  SOURCES cli_change_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_change_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_change_test bondsim-cli)
+
 bondsim_add_gtest(cli_nonfinite_test
   SOURCES cli_nonfinite_test.cpp
   LIBS bondsim_test_support

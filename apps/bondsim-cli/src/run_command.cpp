@@ -1,14 +1,17 @@
 #include "run_command.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <memory>
-#include <string_view>
 
+#include "bondsim/bondgraph/model_error.h"
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/coupling/viewer_coupling.h"
 #include "bondsim/dae/energy_balance.h"
+#include "bondsim/dae/model_dae.h"
 #include "bondsim/dae/nonfinite_check.h"
+#include "bondsim/dae/parameter_changes.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/dae/solver_error.h"
 #include "bondsim/files/output_path.h"
@@ -41,6 +44,24 @@ dae::SolverOptions solverOptions(const bondgraph::Model& model, const RunOptions
   return s;
 }
 
+// six significant digits: a grid time k h prints as 46.66, not 46.660000000000004
+std::string shortTime(double t) {
+  char text[32];
+  const auto printed = std::to_chars(text, text + sizeof text, t, std::chars_format::general, 6);
+  return std::string(text, printed.ptr);
+}
+
+// compiles with the live parameters of --change; their errors name the option
+dae::CompiledModel compileLive(const LoadedModel& loaded, const dae::CompileOptions& compile) {
+  try {
+    return compileLoaded(loaded, compile);
+  } catch (const bondgraph::ModelError& e) {
+    const std::string what = e.what();
+    if (compile.liveParameters.empty() || what.find(" live") == std::string::npos) throw;
+    throw std::runtime_error("--change: " + what);
+  }
+}
+
 }  // namespace
 
 int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& err) {
@@ -52,9 +73,24 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     compile.reduceIndex = options.reduceIndex;
     compile.parameterOverrides = options.overrides;
     compile.energy = options.energy;
-    const dae::CompiledModel compiled = compileLoaded(loaded, compile);
+    dae::ParameterSchedule schedule;
+    for (const auto& c : options.changes) {
+      if (std::find(compile.liveParameters.begin(), compile.liveParameters.end(), c.name) ==
+          compile.liveParameters.end())
+        compile.liveParameters.push_back(c.name);
+      schedule.add(c);
+    }
+    const dae::CompiledModel compiled = compileLive(loaded, compile);
     dae::SolverOptions solver = solverOptions(loaded.model, options);
     solver.validate();
+    for (const auto& c : options.changes) {
+      if (c.time > solver.endTime) {
+        throw std::runtime_error("--change '" + formatCsvNumber(c.time) + ":" + c.name + "=" +
+                                 formatCsvNumber(c.value) + "': the time " +
+                                 formatCsvNumber(c.time) + " s is after the run's end at " +
+                                 formatCsvNumber(solver.endTime) + " s");
+      }
+    }
     const double outputInterval = solver.outputInterval;
 
     // live coupling: the solver runs on a grid that holds every frame time k / fps
@@ -95,6 +131,8 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
       energyColumns.push_back(i);
       header.push_back(energy[i].name);
     }
+    // every live parameter's value at each row (the row before a change holds the old one)
+    for (const auto& name : compiled.info().liveParameters) header.push_back("live." + name);
     std::vector<double> lastEnergy;
     // refuse an output path that cannot be replaced before the run, not after it
     if (!options.plot.empty()) (void)files::resolveOutputPath(options.plot);
@@ -104,29 +142,40 @@ int runSimulation(const RunOptions& options, std::ostream& out, std::ostream& er
     const auto start = Clock::now();
     auto lastReport = start;
     std::vector<double> row;
+    // a change due at a row restarts the solver at that row's time
+    const auto applyChanges = [&](double t, dae::ModelDae& system) {
+      for (const auto& c : schedule.applyDue(t, system)) {
+        if (options.quiet) continue;
+        err << "bondsim-cli: at t = " << shortTime(c.time) << " s: " << c.name << " = "
+            << formatCsvNumber(c.value) << " (was " << formatCsvNumber(c.previous) << ")\n";
+      }
+    };
     const dae::SimulationResult result = dae::simulateWithSystem(
         compiled, solver, [&](const dae::OutputRow& r, dae::ModelDae& system) {
           if (session) {
             if (!session->atRow(r, system)) return false;
-            if (!coupling::onOutputGrid(r.time, outputInterval, solver.endTime)) return true;
+            if (!coupling::onOutputGrid(r.time, outputInterval, solver.endTime)) {
+              // between output rows, at every frame: the picture follows a change at once
+              applyChanges(r.time, system);
+              return true;
+            }
           }
           row.assign(1, r.time);
           row.insert(row.end(), r.channels.begin(), r.channels.end());
           row.insert(row.end(), r.outputs.begin(), r.outputs.end());
           for (const std::size_t i : energyColumns) row.push_back(r.energy[i]);
+          for (std::size_t i = 0; i < system.liveParameterCount(); ++i)
+            row.push_back(system.liveParameter(i));
           lastEnergy = r.energy;
           if (csv) csv->addRow(row);
+          applyChanges(r.time, system);
           if (!options.plot.empty()) plot.add(r);
           // progress once a second, for runs that last
           const auto now = Clock::now();
           if (!options.quiet && now - lastReport > std::chrono::seconds(1)) {
             lastReport = now;
             const double span = solver.endTime - solver.startTime;
-            // six significant digits: a grid time k h prints as 46.66, not 46.660000000000004
-            char t[32];
-            const auto printed =
-                std::to_chars(t, t + sizeof t, r.time, std::chars_format::general, 6);
-            err << "bondsim-cli: t = " << std::string_view(t, printed.ptr) << " s ("
+            err << "bondsim-cli: t = " << shortTime(r.time) << " s ("
                 << static_cast<int>(100.0 * (r.time - solver.startTime) / span) << " %)\n";
           }
           return true;

@@ -5,24 +5,27 @@
 #include <string>
 #include <vector>
 
+#include "bondsim/dae/parameter_changes.h"
+
 namespace bondsim::cli {
 
 /// Everything `bondsim-cli info` and `run` read from their command lines.
 struct RunOptions {
-  std::string model;                        ///< the model file
-  std::optional<double> endTime;            ///< --t-end [s]
-  std::optional<double> outputInterval;     ///< --output-interval [s]
-  std::optional<double> maxStep;            ///< --max-step [s]
-  std::optional<double> initialStep;        ///< --initial-step [s]
-  std::optional<double> relTol;             ///< --rtol
-  std::optional<double> absTol;             ///< --atol
-  std::map<std::string, double> overrides;  ///< --set NAME=VALUE
-  bool denseJacobian = false;               ///< --jacobian dq-dense
-  bool suppressAlgebraic = false;           ///< --suppress-alg: no error test on algebraic unknowns
-  bool eventRows = false;                   ///< --event-rows: a row before and after each event
-  bool allowNonfinite = false;              ///< --allow-nonfinite: run on through NaN and inf
-  bool eliminate = true;                    ///< --no-eliminate turns trivial-equation removal off
-  bool reduceIndex = true;                  ///< --no-index-reduction leaves an index-2 DAE as it is
+  std::string model;                          ///< the model file
+  std::optional<double> endTime;              ///< --t-end [s]
+  std::optional<double> outputInterval;       ///< --output-interval [s]
+  std::optional<double> maxStep;              ///< --max-step [s]
+  std::optional<double> initialStep;          ///< --initial-step [s]
+  std::optional<double> relTol;               ///< --rtol
+  std::optional<double> absTol;               ///< --atol
+  std::map<std::string, double> overrides;    ///< --set NAME=VALUE
+  std::vector<dae::ParameterChange> changes;  ///< --change TIME:NAME=VALUE, in command-line order
+  bool denseJacobian = false;                 ///< --jacobian dq-dense
+  bool suppressAlgebraic = false;  ///< --suppress-alg: no error test on algebraic unknowns
+  bool eventRows = false;          ///< --event-rows: a row before and after each event
+  bool allowNonfinite = false;     ///< --allow-nonfinite: run on through NaN and inf
+  bool eliminate = true;           ///< --no-eliminate turns trivial-equation removal off
+  bool reduceIndex = true;         ///< --no-index-reduction leaves an index-2 DAE as it is
   bool energy = false;  ///< --energy: energy columns in the CSV and the balance on stderr
   std::string csv;      ///< --out FILE
   std::string plot;     ///< --plot FILE
