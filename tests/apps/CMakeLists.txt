@@ -124,6 +124,15 @@ bondsim_add_gtest(bondsim3d_tree_commands_test
   LIBS bondsim3d_app
   LABELS unit)
 
+bondsim_add_gui_gtest(bondsim3d_live_parameter_test
+  SOURCES bondsim3d_live_parameter_test.cpp
+  LIBS bondsim_test_support
+  LABELS ipc e2e)
+target_compile_definitions(bondsim3d_live_parameter_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_live_parameter_test bondsim-cli bondsim3d)
+
 bondsim_add_gui_gtest(bondsim3d_serve_test
   SOURCES bondsim3d_serve_test.cpp
   LIBS bondsim_test_support
