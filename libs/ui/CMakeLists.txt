@@ -9,6 +9,7 @@ bondsim_add_library(ui
     src/plot_axes.cpp
     src/plot_csv.cpp
     src/plot_hover.cpp
+    src/plot_markers.cpp
     src/plot_legend.cpp
     src/plot_ranges.cpp
     src/plot_readout.cpp
@@ -16,6 +17,7 @@ bondsim_add_library(ui
     src/widget_export.cpp
     src/recent_files.cpp
     include/bondsim/ui/plot_widget.h
+    include/bondsim/ui/plot_marker.h
     include/bondsim/ui/vtk_widget.h
   PUBLIC_DEPS Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL ${VTK_LIBRARIES}
   PRIVATE_DEPS bondsim::render bondsim::files)

@@ -4,6 +4,8 @@
 #include <QChart>
 #include <QChartView>
 #include <QFile>
+#include <QGraphicsLineItem>
+#include <QGraphicsSimpleTextItem>
 #include <QImage>
 #include <QLineSeries>
 #include <QListWidget>
@@ -55,6 +57,59 @@ class PlotWidgetTest : public QObject {
     plot.refresh();
     QVERIFY(line->count() < 6000);
     QCOMPARE(plot.data().series[0].x.size(), std::size_t(20000));
+  }
+
+  // markers: a dashed line at x with its label at the top, kept through new points, hidden
+  // outside the x range, removed by clearMarkers
+  void drawsMarkers() {
+    PlotWidget plot;
+    plot.resize(600, 400);
+    PlotData data;
+    data.xLabel = "time [s]";
+    data.series = {{"q", {}, {}}};
+    plot.setData(data);
+    for (int k = 0; k <= 10; ++k) plot.appendPoint(0, k * 0.1, k * k * 0.01);
+    plot.refresh();
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.addMarker(0.6, "U = 5");
+    plot.addMarker(7.0, "far = 1");
+    QCOMPARE(plot.markers().size(), std::size_t(2));
+    QCOMPARE(plot.markers()[0].x, 0.6);
+    QCOMPARE(plot.markers()[0].label, QString("U = 5"));
+    const auto items = [&](const QString& text) {
+      std::vector<QGraphicsItem*> found;
+      for (QGraphicsItem* item : plot.chart()->childItems()) {
+        auto* label = dynamic_cast<QGraphicsSimpleTextItem*>(item);
+        if (label != nullptr && label->text() == text) found.push_back(label);
+      }
+      return found;
+    };
+    auto* x = static_cast<QValueAxis*>(plot.chart()->axes(Qt::Horizontal).front());
+    x->setRange(0.0, 1.0);
+    const QRectF area = plot.chart()->plotArea();
+    const auto shown = items("U = 5");
+    QCOMPARE(shown.size(), std::size_t(1));
+    QVERIFY(shown[0]->isVisible());
+    const double px = area.left() + 0.6 * area.width();
+    QVERIFY(std::abs(shown[0]->pos().x() - (px + 3.0)) < 1.0);
+    QVERIFY(shown[0]->pos().y() < area.top() + 10.0);
+    bool line = false;
+    for (QGraphicsItem* item : plot.chart()->childItems()) {
+      auto* l = dynamic_cast<QGraphicsLineItem*>(item);
+      if (l != nullptr && l->isVisible() && std::abs(l->line().x1() - px) < 0.5 &&
+          std::abs(l->line().y1() - area.top()) < 0.5 &&
+          std::abs(l->line().y2() - area.bottom()) < 0.5)
+        line = true;
+    }
+    QVERIFY(line);
+    QCOMPARE(items("far = 1").size(), std::size_t(1));
+    QVERIFY(!items("far = 1")[0]->isVisible());  // x = 7 is off the axis
+    plot.clearPoints();
+    QCOMPARE(plot.markers().size(), std::size_t(2));
+    plot.clearMarkers();
+    QVERIFY(plot.markers().empty());
+    QVERIFY(items("U = 5").empty());
   }
 
   // zooming changes the visible range and Show all brings the data back

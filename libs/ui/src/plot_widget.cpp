@@ -24,6 +24,7 @@
 #include "bondsim/ui/widget_export.h"
 #include "plot_hover.h"
 #include "plot_legend.h"
+#include "plot_markers.h"
 
 namespace bondsim::ui {
 
@@ -48,7 +49,11 @@ PlotWidget::PlotWidget(QWidget* parent)
   chart_->addAxis(xAxis_, Qt::AlignBottom);
   xAxis_->setTickType(QValueAxis::TicksDynamic);
   xAxis_->setTickAnchor(0.0);
-  connect(xAxis_, &QValueAxis::rangeChanged, this, [this] { updateTicks(); });
+  markers_ = std::make_unique<PlotMarkers>(chart_, xAxis_);
+  connect(xAxis_, &QValueAxis::rangeChanged, this, [this] {
+    updateTicks();
+    markers_->layout();
+  });
   // our own legend lists every curve, however many, and toggles them
   chart_->legend()->hide();
   view_->setRubberBand(QChartView::RectangleRubberBand);
@@ -83,6 +88,7 @@ PlotWidget::PlotWidget(QWidget* parent)
   // equal scales depend on the plot area's shape: follow it
   connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& area) {
     updateTicks();
+    markers_->layout();
     if (!data_.equalAspect || rescaling_ ||
         std::abs(area.width() - lastArea_.width()) + std::abs(area.height() - lastArea_.height()) <
             2)
@@ -91,6 +97,20 @@ PlotWidget::PlotWidget(QWidget* parent)
   });
   rebuildSeries();
   applyPalette();
+}
+
+PlotWidget::~PlotWidget() = default;
+
+void PlotWidget::addMarker(double x, const QString& label) {
+  markers_->add({x, label});
+}
+
+void PlotWidget::clearMarkers() {
+  markers_->clear();
+}
+
+const std::vector<PlotMarker>& PlotWidget::markers() const {
+  return markers_->markers();
 }
 
 void PlotWidget::resizeEvent(QResizeEvent* event) {
@@ -139,6 +159,7 @@ void PlotWidget::applyPalette() {
   }
   legend_->setPalette(p);
   hover_->applyPalette();
+  markers_->applyPalette(palette());
 }
 
 void PlotWidget::setData(const PlotData& plot) {

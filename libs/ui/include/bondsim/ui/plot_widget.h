@@ -3,9 +3,11 @@
 #include <QRectF>
 #include <QString>
 #include <QWidget>
+#include <memory>
 #include <vector>
 
 #include "bondsim/ui/plot_data.h"
+#include "bondsim/ui/plot_marker.h"
 
 class QChart;
 class QEvent;
@@ -20,6 +22,7 @@ namespace bondsim::ui {
 
 class PlotHover;
 class PlotLegend;
+class PlotMarkers;
 
 /// A live plot of one or more curves on Qt Charts: points are appended while a run goes on,
 /// the view zooms with a rubber band (and the wheel), and the plot exports as PNG, SVG, PDF
@@ -37,6 +40,7 @@ class PlotWidget : public QWidget {
   static constexpr int kNarrowWidth = 400;
   /// An empty plot.
   explicit PlotWidget(QWidget* parent = nullptr);
+  ~PlotWidget() override;
   /// Replaces everything by `plot` (title, labels, curves) and rescales.
   void setData(const PlotData& plot);
   /// Removes all points but keeps the curves, their names and the labels.
@@ -47,6 +51,13 @@ class PlotWidget : public QWidget {
   void refresh();
   /// Everything shown: title, labels and the points of every curve.
   const PlotData& data() const { return data_; }
+  /// Adds a vertical marker at `x` (x-axis units) labelled `label` at the top, e.g. a live
+  /// parameter change "U = 5" at its time; setData and clearPoints keep the markers.
+  void addMarker(double x, const QString& label);
+  /// Removes every marker.
+  void clearMarkers();
+  /// The markers, in the order added.
+  const std::vector<PlotMarker>& markers() const;
   /// Zooms by `factor` (> 1 zooms in) about the centre.
   void zoomBy(double factor);
   /// Shows all points again.
@@ -112,6 +123,7 @@ class PlotWidget : public QWidget {
   std::vector<QLineSeries*> series_;
   PlotLegend* legend_;
   PlotHover* hover_;
+  std::unique_ptr<PlotMarkers> markers_;
   QRectF lastArea_;           ///< plot area of the last equal-aspect rescale, px
   bool rescaling_ = false;    ///< guards against re-entry from plotAreaChanged
   bool legendBelow_ = false;  ///< the legend is under the chart
