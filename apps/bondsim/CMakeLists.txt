@@ -33,6 +33,7 @@ add_library(bondsim_modeller_app STATIC
   src/plot_panel.cpp
   src/run_dialog.cpp
   src/run_panel.cpp
+  src/parameters_panel.cpp
   src/run_variables.cpp
   src/simulation_worker.cpp
   src/variables_browser.cpp

@@ -90,12 +90,14 @@ int portDimension(const bondgraph::Model& model, const bondgraph::Library& libra
 
 }  // namespace
 
-BuildResult buildModel(const bondgraph::Model& model, bool energy) {
+BuildResult buildModel(const bondgraph::Model& model, bool energy,
+                       const std::vector<std::string>& live) {
   BuildResult result;
   try {
     std::shared_ptr<bondgraph::Library> library;
     dae::CompileOptions options = compileOptionsFor(model, library);
     options.energy = energy;
+    options.liveParameters = live;
     bondgraph::checkReferences(model, *library);
     auto compiled = std::make_shared<dae::CompiledModel>(dae::compileModel(model, options));
     result.sizeReport = compiled->info().sizeReport;

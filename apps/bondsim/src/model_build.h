@@ -33,8 +33,10 @@ struct BuildResult {
 dae::CompileOptions compileOptionsFor(const bondgraph::Model& model,
                                       std::shared_ptr<bondgraph::Library>& library);
 /// Checks library references and compiles `model` (safe to call in a worker thread on a copy);
-/// with `energy` it accounts for energy (CompileOptions::energy, docs/energy.md).
-BuildResult buildModel(const bondgraph::Model& model, bool energy = false);
+/// with `energy` it accounts for energy (CompileOptions::energy, docs/energy.md); `live` are
+/// the live parameters (CompileOptions::liveParameters).
+BuildResult buildModel(const bondgraph::Model& model, bool energy = false,
+                       const std::vector<std::string>& live = {});
 /// Splits a ModelError's element text (`<component name="A.B.C">`) and message into the
 /// document, component and port it names, and words it for the Build list: "file:line: "
 /// first only when the model has a file, the component by its dotted name, and a port's

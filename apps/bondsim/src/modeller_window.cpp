@@ -34,6 +34,7 @@
 #include "model_edits.h"
 #include "palette_widget.h"
 #include "parameter_dialog.h"
+#include "parameters_panel.h"
 #include "plot_panel.h"
 #include "port_edits.h"
 #include "run_panel.h"
@@ -52,7 +53,8 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
       palette_(new PaletteWidget(libraryFolder.isEmpty() ? defaultLibraryFolder() : libraryFolder)),
       build_(new BuildPanel),
       plots_(new PlotPanel),
-      run_(new RunPanel(plots_)) {
+      run_(new RunPanel(plots_)),
+      parameters_(new ParametersPanel) {
   setWindowTitle("BondSim");
   documents_->setTabsClosable(true);
   documents_->setDocumentMode(true);
@@ -72,12 +74,17 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
     addDockWidget(area, d);
     return d;
   };
-  QDockWidget* docks[] = {
-      dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
-      dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
-      dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
-      dock(tr("Plots"), plots_, Qt::RightDockWidgetArea),
-      dock(tr("Variables"), plots_->variablesBrowser(), Qt::LeftDockWidgetArea)};
+  QDockWidget* docks[] = {dock(tr("Palette"), palette_, Qt::LeftDockWidgetArea),
+                          dock(tr("Build"), build_, Qt::BottomDockWidgetArea),
+                          dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
+                          dock(tr("Plots"), plots_, Qt::RightDockWidgetArea),
+                          dock(tr("Variables"), plots_->variablesBrowser(), Qt::LeftDockWidgetArea),
+                          dock(tr("Parameters"), parameters_, Qt::RightDockWidgetArea)};
+  // live parameters: the picks go live in the next run, their changes to the run going on
+  connect(parameters_, &ParametersPanel::changeRequested, run_, &RunPanel::changeParameter);
+  connect(run_, &RunPanel::modelBuilt, this,
+          [this] { parameters_->setAvailable(run_->parameters()); });
+  connect(run_, &RunPanel::finished, parameters_, [this] { parameters_->setRunning(false); });
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
     // a part chosen without a place goes to the free spot nearest the middle of the view
     if (DocumentTab* t = currentTab()) {
@@ -88,6 +95,7 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
   connect(build_, &BuildPanel::errorActivated, this, &ModellerWindow::showError);
   connect(build_, &BuildPanel::finished, this, [this](bool ok) {
     // the built model's tabs show its causal strokes until it is edited
+    if (ok) parameters_->setAvailable(build_->result().compiled->info().parameters);
     for (int i = 0; ok && i < documents_->count(); ++i) {
       auto* tab = static_cast<DocumentTab*>(documents_->widget(i));
       if (tab->document() == build_->source())
@@ -534,7 +542,13 @@ bool ModellerWindow::run(const RunChoice& choice) {
   if (!(choice.run == t->document()->model().run))
     report(setRunSettings(*t->document(), choice.run));
   statusBar()->showMessage(tr("Running ..."));
-  return run_->start(*t->document(), choice);
+  run_->setLiveParameters(parameters_->liveNames());
+  if (!run_->start(*t->document(), choice)) return false;
+  parameters_->setRunning(true, run_->runLiveParameters());
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    if (d->widget() == parameters_) d->show();  // shown during a run, connected or not
+  }
+  return true;
 }
 
 bool ModellerWindow::showPowerFlow() {

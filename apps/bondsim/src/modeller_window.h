@@ -16,6 +16,7 @@ namespace bondsim::modeller {
 class BuildPanel;
 class DocumentTab;
 class PaletteWidget;
+class ParametersPanel;
 class PlotPanel;
 class RunPanel;
 struct BuildError;
@@ -65,6 +66,8 @@ class ModellerWindow : public QMainWindow {
   RunPanel* runPanel() const { return run_; }
   /// The plots.
   PlotPanel* plotPanel() const { return plots_; }
+  /// The Parameters dock's panel (live parameters).
+  ParametersPanel* parametersPanel() const { return parameters_; }
   /// The palette.
   PaletteWidget* palette() const { return palette_; }
   /// An action by its object name (e.g. "undo", "rotate", "build"), or nullptr.
@@ -96,6 +99,7 @@ class ModellerWindow : public QMainWindow {
   BuildPanel* build_;
   PlotPanel* plots_;
   RunPanel* run_;
+  ParametersPanel* parameters_;
   QAction* quit_;
   int pasteCount_ = 0;
   QByteArray initialLayout_;  ///< the docks as first laid out (View > Reset Layout)

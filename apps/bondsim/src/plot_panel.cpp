@@ -69,6 +69,12 @@ ui::PlotWidget* addPlotTab(QTabWidget* tabs, const QString& name) {
 
 }  // namespace
 
+void PlotPanel::addMarker(double t, const QString& label) {
+  for (ui::PlotWidget* plot : plots()) {
+    if (!plot->data().equalAspect) plot->addMarker(t, label);
+  }
+}
+
 std::string PlotPanel::setUp(const std::vector<DisplayInfo>& displays,
                              const std::vector<std::string>& channels,
                              const std::vector<std::string>& outputs,

@@ -41,6 +41,9 @@ class PlotPanel : public QTabWidget {
                     const std::vector<OutputPlace>& places = {});
   /// Adds rows to the plots (call refresh() to draw them).
   void addRows(const std::vector<dae::OutputRow>& rows);
+  /// Marks time `t` [s] with `label` (e.g. a live parameter change "U = 5") on every plot over
+  /// time; setUp (a new run) removes the marks.
+  void addMarker(double t, const QString& label);
   /// Draws the points added since the last refresh.
   void refresh();
   /// The plot of a display (by hierarchical or channel prefix) or "outputs"; nullptr if none.

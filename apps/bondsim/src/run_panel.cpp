@@ -70,6 +70,8 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
         std::chrono::milliseconds(static_cast<long>(choice.connectTimeout * 1000));
   }
   worker_ = new SimulationWorker(doc.model(), options, viewer, this);
+  worker_->setLiveParameters(live_);
+  runLive_ = live_;
   powerFlow_ = {};
   source_ = &doc;
   disconnect(sourceChanged_);
@@ -95,6 +97,8 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
         plotProblem_ = QString::fromStdString(problem);
         if (!problem.empty()) summary_->setText(tr("Running ... (%1)").arg(plotProblem_));
         plotsReady_ = true;
+        parameters_ = worker_->parameters();
+        Q_EMIT modelBuilt();
       },
       Qt::QueuedConnection);
   connect(worker_, &QThread::finished, this, [this] {
@@ -127,8 +131,18 @@ void RunPanel::stop() {
   if (worker_ != nullptr) worker_->stop();
 }
 
+bool RunPanel::changeParameter(const QString& name, double value) {
+  if (worker_ == nullptr) return false;
+  worker_->changeParameter(name.toStdString(), value);
+  return true;
+}
+
 void RunPanel::drain() {
   if (worker_ == nullptr || !plotsReady_) return;
+  for (const auto& c : worker_->takeChanges()) {
+    plots_->addMarker(
+        c.time, QString("%1 = %2").arg(QString::fromStdString(c.name)).arg(c.value, 0, 'g', 6));
+  }
   const auto rows = worker_->takeRows();
   if (rows.empty()) return;
   plots_->addRows(rows);

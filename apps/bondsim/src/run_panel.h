@@ -2,6 +2,10 @@
 
 #include <QWidget>
 
+#include <string>
+#include <vector>
+
+#include "bondsim/dae/compiled_model.h"
 #include "bondsim/dae/solver_options.h"
 #include "power_flow.h"
 #include "run_dialog.h"
@@ -29,6 +33,15 @@ class RunPanel : public QWidget {
   ~RunPanel() override;
   /// Starts a run of `doc`'s model with `choice`; false when one is running.
   bool start(const ModelDocument& doc, const RunChoice& choice);
+  /// The live parameters of the runs started from now on (CompileOptions::liveParameters).
+  void setLiveParameters(std::vector<std::string> names) { live_ = std::move(names); }
+  /// The live parameters of the run going on (or the last one).
+  const std::vector<std::string>& runLiveParameters() const { return runLive_; }
+  /// Live parameter `name` of the run going on takes `value` at its next output time; the
+  /// plots mark it. False when no run goes on.
+  bool changeParameter(const QString& name, double value);
+  /// The parameters of the model the last run built (empty before one).
+  const std::vector<dae::ParameterValue>& parameters() const { return parameters_; }
   /// Asks the run to stop.
   void stop();
   /// True while a run goes on.
@@ -48,6 +61,8 @@ class RunPanel : public QWidget {
  Q_SIGNALS:
   /// The run ended; `ok` is false when it failed.
   void finished(bool ok);
+  /// The run's model compiled: parameters() holds its parameters.
+  void modelBuilt();
   /// The viewer link changed (connecting, connected, lost, closed).
   void linkStateChanged(const QString& text);
 
@@ -64,8 +79,10 @@ class RunPanel : public QWidget {
   bool plotsReady_ = false;
   QString plotProblem_;  ///< why an outputs x-y pair was left out, "" when none was
   PowerFlow powerFlow_;  ///< of the last finished run
-  const ModelDocument* source_ = nullptr;  ///< what the last run ran
-  QMetaObject::Connection sourceChanged_;  ///< its edits clear powerFlow_
+  std::vector<std::string> live_, runLive_;      ///< for the next run, of the run going on
+  std::vector<dae::ParameterValue> parameters_;  ///< of the model the last run built
+  const ModelDocument* source_ = nullptr;        ///< what the last run ran
+  QMetaObject::Connection sourceChanged_;        ///< its edits clear powerFlow_
 };
 
 }  // namespace bondsim::modeller

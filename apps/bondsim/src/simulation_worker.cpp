@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "bondsim/coupling/frame_grid.h"
+#include "bondsim/dae/model_dae.h"
 #include "bondsim/dae/nonfinite_check.h"
 #include "bondsim/dae/solver_error.h"
 #include "bondsim/ipc/channel_name.h"
@@ -39,19 +41,45 @@ std::vector<std::string> SimulationWorker::outputNames() const {
   return outputs_;
 }
 
-bool SimulationWorker::push(const dae::OutputRow& row) {
+void SimulationWorker::changeParameter(const std::string& name, double value) {
+  std::lock_guard lock(mutex_);
+  schedule_.add({-std::numeric_limits<double>::infinity(), name, value});
+}
+
+std::vector<dae::AppliedChange> SimulationWorker::takeChanges() {
+  std::lock_guard lock(mutex_);
+  std::vector<dae::AppliedChange> out(applied_.begin() + static_cast<long>(changesTaken_),
+                                      applied_.end());
+  changesTaken_ = applied_.size();
+  return out;
+}
+
+std::vector<dae::AppliedChange> SimulationWorker::appliedChanges() const {
+  std::lock_guard lock(mutex_);
+  return applied_;
+}
+
+void SimulationWorker::applyChanges(double t, dae::ModelDae& system) {
+  std::lock_guard lock(mutex_);
+  for (auto& c : schedule_.applyDue(t, system)) applied_.push_back(std::move(c));
+}
+
+bool SimulationWorker::push(const dae::OutputRow& row, const dae::ModelDae& system) {
   std::lock_guard lock(mutex_);
   if (outputRows_ == 0) startTime_ = row.time;
   lastTime_ = row.time;
   lastEnergy_ = row.energy;
   rows_.push_back(row);
+  // the live parameters' values, after the outputs (the row before a change holds the old one)
+  for (std::size_t i = 0; i < system.liveParameterCount(); ++i)
+    rows_.back().outputs.push_back(system.liveParameter(i));
   ++outputRows_;
   return !stopRequested_.load();
 }
 
 void SimulationWorker::run() {
   // the run accounts for energy: the report's balance and Model > Power Flow
-  const BuildResult build = buildModel(model_, true);
+  const BuildResult build = buildModel(model_, true, live_);
   if (!build.compiled) {
     error_ = build.errors.empty() ? "build failed" : build.errors.front().text;
     return;
@@ -60,6 +88,7 @@ void SimulationWorker::run() {
     std::lock_guard lock(mutex_);
     channels_ = build.compiled->channelNames();
     outputs_ = build.compiled->outputNames();
+    for (const auto& name : live_) outputs_.push_back("live." + name);
     info_ = build.compiled->info();
   }
   built_ = true;
@@ -95,16 +124,19 @@ void SimulationWorker::run() {
       solver.outputInterval = link->solverInterval(options_.outputInterval);
     }
     const double h = options_.outputInterval;
-    result_ = dae::simulateWithSystem(*build.compiled, solver,
-                                      [&](const dae::OutputRow& row, dae::ModelDae& system) {
-                                        if (link) {
-                                          if (stopRequested_.load() || !link->atRow(row, system))
-                                            return false;
-                                          if (!coupling::onOutputGrid(row.time, h, solver.endTime))
-                                            return true;
-                                        }
-                                        return push(row);
-                                      });
+    result_ = dae::simulateWithSystem(
+        *build.compiled, solver, [&](const dae::OutputRow& row, dae::ModelDae& system) {
+          if (link) {
+            if (stopRequested_.load() || !link->atRow(row, system)) return false;
+            if (!coupling::onOutputGrid(row.time, h, solver.endTime)) {
+              applyChanges(row.time, system);  // every frame
+              return true;
+            }
+          }
+          const bool more = push(row, system);
+          applyChanges(row.time, system);
+          return more;
+        });
   } catch (const dae::NonfiniteValueError& e) {
     error_ = std::string("the run stopped: ") + e.what();
   } catch (const dae::SolverError& e) {
@@ -144,6 +176,15 @@ std::string SimulationWorker::statisticsText() const {
                 s.nonlinearIterations, s.errorTestFailures, s.nonlinearConvergenceFailures,
                 s.wallTimeSeconds);
   std::string out = text;
+  const auto g = [](double v) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.6g", v);
+    return std::string(number);
+  };
+  for (const auto& c : appliedChanges()) {
+    out += "\nlive change at t = " + g(c.time) + " s: " + c.name + " = " + g(c.value) + " (was " +
+           g(c.previous) + ")";
+  }
   if (viewerStats_) out += "\nviewer: " + ipc::summary(*viewerStats_);
   if (const auto balance = energyBalance()) out += "\n" + dae::describeBalance(*balance);
   return out;

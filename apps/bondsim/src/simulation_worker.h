@@ -12,6 +12,7 @@
 #include "bondsim/bondgraph/model.h"
 #include "bondsim/coupling/viewer_coupling.h"
 #include "bondsim/dae/energy_balance.h"
+#include "bondsim/dae/parameter_changes.h"
 #include "bondsim/dae/simulation.h"
 #include "bondsim/ipc/pacing_stats.h"
 #include "power_flow.h"
@@ -30,14 +31,28 @@ class SimulationWorker : public QThread {
   SimulationWorker(const bondgraph::Model& model, dae::SolverOptions options,
                    std::optional<coupling::CouplingOptions> viewer = std::nullopt,
                    QObject* parent = nullptr);
+  /// The live parameters of the run (CompileOptions::liveParameters); call before start().
+  void setLiveParameters(std::vector<std::string> names) { live_ = std::move(names); }
+  /// Live parameter `name` takes `value` at the next output row (thread-safe): the solver
+  /// restarts there (dae::ParameterSchedule, as `bondsim-cli run --change`).
+  void changeParameter(const std::string& name, double value);
+  /// The changes applied since the last call, with their times.
+  std::vector<dae::AppliedChange> takeChanges();
+  /// Every change applied in the run (valid after finished).
+  std::vector<dae::AppliedChange> appliedChanges() const;
   /// Asks the run to stop at the next output row.
   void stop() { stopRequested_ = true; }
   /// The rows produced since the last call (on the output grid only, also when connected).
   std::vector<dae::OutputRow> takeRows();
   /// Channel names (valid once built()).
   std::vector<std::string> channelNames() const;
-  /// Named outputs (valid once built()).
+  /// Named outputs, then "live.NAME" per live parameter (valid once built()).
   std::vector<std::string> outputNames() const;
+  /// The model's parameters with their values (valid once built()).
+  std::vector<dae::ParameterValue> parameters() const {
+    std::lock_guard lock(mutex_);
+    return info_.parameters;
+  }
   /// True once the model compiled.
   bool built() const { return built_; }
   /// The result (valid after finished when error() is empty).
@@ -67,11 +82,16 @@ class SimulationWorker : public QThread {
   void run() override;
 
  private:
-  bool push(const dae::OutputRow& row);
+  bool push(const dae::OutputRow& row, const dae::ModelDae& system);
+  void applyChanges(double t, dae::ModelDae& system);
 
   bondgraph::Model model_;
   dae::SolverOptions options_;
   std::optional<coupling::CouplingOptions> viewer_;
+  std::vector<std::string> live_;
+  dae::ParameterSchedule schedule_;          ///< changes asked for (under mutex_)
+  std::vector<dae::AppliedChange> applied_;  ///< every change applied
+  std::size_t changesTaken_ = 0;             ///< of applied_, handed to takeChanges
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> built_{false};
   mutable std::mutex mutex_;
