@@ -73,6 +73,13 @@ bondsim_add_gtest(cli_energy_test
 target_compile_definitions(cli_energy_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
 add_dependencies(cli_energy_test bondsim-cli)
 
+bondsim_add_gtest(cli_change_test
+  SOURCES cli_change_test.cpp
+  LIBS bondsim_test_support
+  LABELS e2e)
+target_compile_definitions(cli_change_test PRIVATE BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>")
+add_dependencies(cli_change_test bondsim-cli)
+
 bondsim_add_gtest(cli_nonfinite_test
   SOURCES cli_nonfinite_test.cpp
   LIBS bondsim_test_support
@@ -116,6 +123,15 @@ bondsim_add_gtest(bondsim3d_tree_commands_test
   SOURCES bondsim3d_tree_commands_test.cpp
   LIBS bondsim3d_app
   LABELS unit)
+
+bondsim_add_gui_gtest(bondsim3d_live_parameter_test
+  SOURCES bondsim3d_live_parameter_test.cpp
+  LIBS bondsim_test_support
+  LABELS ipc e2e)
+target_compile_definitions(bondsim3d_live_parameter_test PRIVATE
+  BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
+  BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim3d_live_parameter_test bondsim-cli bondsim3d)
 
 bondsim_add_gui_gtest(bondsim3d_serve_test
   SOURCES bondsim3d_serve_test.cpp

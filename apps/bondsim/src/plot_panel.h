@@ -50,6 +50,9 @@ class PlotPanel : public QTabWidget {
                   const std::vector<coupling::RowReply>& replies);
   /// The "Probe feedback" tab of a connected run; nullptr before its first reply.
   ProbeFeedback* probeFeedback() const { return feedback_; }
+  /// Marks time `t` [s] with `label` (e.g. a live parameter change "U = 5") on every plot over
+  /// time; setUp (a new run) removes the marks.
+  void addMarker(double t, const QString& label);
   /// Draws the points added since the last refresh.
   void refresh();
   /// The plot of a display (by hierarchical or channel prefix), "outputs" or "Probe feedback";
