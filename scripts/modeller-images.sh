@@ -26,6 +26,8 @@ shot modeller_robotino_dynamics.png models/robotino/robotino.bgm --open Chassis.
 shot modeller_robotino_wheel.png models/robotino/robotino.bgm --open Wheel1 --build
 shot modeller_causal_strokes.png models/examples/rlc.bgm --build
 shot modeller_power_flow.png models/examples/dc_motor.bgm --build --run --power-flow --size 1600x1000
+shot modeller_live_parameters.png models/examples/dc_motor.bgm --build --live U --live b_L \
+  --change 1:U=6 --change 1.5:b_L=0.005 --run --plot outputs --size 1600x1000
 shot modeller_robotino_path.png models/robotino/robotino.bgm --build --run \
   --plot-xy Xc:Yc,Xref:Yref --plot "outputs x-y" --size 1600x1000
 shot modeller_robotino_outputs.png models/robotino/robotino.bgm --build --run --plot outputs \

@@ -16,6 +16,7 @@
 #include "src/model_document.h"
 #include "src/modeller_window.h"
 #include "src/output_pairs.h"
+#include "src/parameters_panel.h"
 #include "src/plot_panel.h"
 #include "src/run_dialog.h"
 #include "src/run_panel.h"
@@ -76,8 +77,13 @@ int main(int argc, char** argv) {
   const QCommandLineOption arrange("arrange", "lay the document shown out (Model > Arrange)");
   const QCommandLineOption powerFlow(
       "power-flow", "with --run: colour the bonds by their mean |power| (Model > Power Flow)");
+  const QCommandLineOption live(
+      "live", "with --build: pick parameter NAME in the Parameters dock (repeatable)", "name");
+  const QCommandLineOption change(
+      "change", "with --run: live parameter NAME takes VALUE from TIME [s] (repeatable)",
+      "TIME:NAME=VALUE");
   parser.addOptions({library, open, build, run, screenshot, plotXY, showPlot, size, dialog,
-                     connectTo, fps, pace, exportTo, arrange, powerFlow});
+                     connectTo, fps, pace, exportTo, arrange, powerFlow, live, change});
   parser.process(app);
   if (parser.value(pace) != "realtime" && parser.value(pace) != "fast") {
     std::cerr << "bondsim: --pace expects realtime or fast\n";
@@ -86,6 +92,16 @@ int main(int argc, char** argv) {
   if (parser.value(fps).toInt() < 1 || parser.value(fps).toInt() > 120) {
     std::cerr << "bondsim: --fps expects a whole number from 1 to 120\n";
     return 1;
+  }
+  std::vector<bondsim::dae::ParameterChange> changes;
+  for (const QString& text : parser.values(change)) {
+    std::string error;
+    const auto c = bondsim::dae::parseParameterChange(text.toStdString(), error);
+    if (!c) {
+      std::cerr << "bondsim: --change " << error << "\n";
+      return 1;
+    }
+    changes.push_back(*c);
   }
   std::vector<bondsim::modeller::OutputPair> pairs;
   if (parser.isSet(plotXY)) {
@@ -121,6 +137,13 @@ int main(int argc, char** argv) {
   if (tab != nullptr && parser.isSet(build)) {
     window.build();
     waitFor([&] { return !window.buildPanel()->isBuilding(); }, 120000);
+    for (const QString& name : parser.values(live)) {
+      if (!window.parametersPanel()->pick(name)) {
+        std::cerr << "bondsim: --live: the model has no parameter '" << name.toStdString()
+                  << "' (or it is picked twice)\n";
+        return 1;
+      }
+    }
   }
   if (tab != nullptr && parser.isSet(run)) {
     bondsim::modeller::RunChoice choice;
@@ -131,6 +154,7 @@ int main(int argc, char** argv) {
     choice.framesPerSecond = parser.value(fps).toInt();
     choice.pace = parser.value(pace) == "fast" ? bondsim::ipc::PacingMode::Fast
                                                : bondsim::ipc::PacingMode::Realtime;
+    for (const auto& c : changes) window.runPanel()->scheduleChange(c);
     window.run(choice);
     waitFor([&] { return !window.runPanel()->isRunning(); }, 600000);
     if (!window.runPanel()->summary().startsWith("Run finished"))

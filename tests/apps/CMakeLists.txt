@@ -273,6 +273,14 @@ bondsim_add_qtest(bondsim_probe_feedback_test
 target_compile_definitions(bondsim_probe_feedback_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim_probe_feedback_test bondsim3d)
 
+# the Parameters dock: live parameters in a realtime run against a real headless viewer
+bondsim_add_qtest(bondsim_live_parameters_test
+  SOURCES bondsim_live_parameters_test.cpp
+  LIBS bondsim_modeller_app
+  LABELS ipc e2e)
+target_compile_definitions(bondsim_live_parameters_test PRIVATE BONDSIM3D="$<TARGET_FILE:bondsim3d>")
+add_dependencies(bondsim_live_parameters_test bondsim3d)
+
 # the flagship from the GUI: the full 50 s Robotino run and its path plot
 bondsim_add_qtest(bondsim_robotino_test
   SOURCES bondsim_robotino_test.cpp

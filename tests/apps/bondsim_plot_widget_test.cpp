@@ -105,8 +105,19 @@ class PlotWidgetTest : public QObject {
     QVERIFY(line);
     QCOMPARE(items("far = 1").size(), std::size_t(1));
     QVERIFY(!items("far = 1")[0]->isVisible());  // x = 7 is off the axis
+    // two marks close together near the right edge: the second label goes left of its line and
+    // a line down, never over the first
+    plot.addMarker(0.9, "first = 1");
+    plot.addMarker(0.96, "second = 2");
+    const auto first = items("first = 1"), second = items("second = 2");
+    QCOMPARE(first.size(), std::size_t(1));
+    QCOMPARE(second.size(), std::size_t(1));
+    const QRectF a = first[0]->sceneBoundingRect(), b = second[0]->sceneBoundingRect();
+    QVERIFY(first[0]->isVisible() && second[0]->isVisible());
+    QVERIFY2(!a.intersects(b), "the marker labels overlap");
+    QVERIFY(b.right() <= area.right() + 0.5);
     plot.clearPoints();
-    QCOMPARE(plot.markers().size(), std::size_t(2));
+    QCOMPARE(plot.markers().size(), std::size_t(4));
     plot.clearMarkers();
     QVERIFY(plot.markers().empty());
     QVERIFY(items("U = 5").empty());

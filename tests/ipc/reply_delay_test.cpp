@@ -33,10 +33,10 @@ TEST(ReplyDelay, IsCountedInFramesFromTheReplysTimeStamp) {
 TEST(ReplyDelay, StatsCountOnlyRowsThatHoldAReply) {
   coupling::ReplyDelayStats stats;
   EXPECT_EQ(stats.meanFrames(), 0.0);
-  stats.add({0.0, std::nan(""), std::nan("")});
-  stats.add({0.05, 0.0, 1.0});
-  stats.add({0.075, 0.05, 0.5});
-  stats.add({0.1, 0.0, 2.0});
+  stats.add({0.0, std::nan(""), std::nan(""), {}});
+  stats.add({0.05, 0.0, 1.0, {}});
+  stats.add({0.075, 0.05, 0.5, {}});
+  stats.add({0.1, 0.0, 2.0, {}});
   EXPECT_EQ(stats.rows(), 3u);
   EXPECT_DOUBLE_EQ(stats.meanFrames(), 3.5 / 3);
   EXPECT_EQ(stats.maxFrames(), 2.0);

@@ -59,24 +59,11 @@ std::optional<std::string> parseRunOptions(const std::string& command,
       }
       out.overrides[text.substr(0, eq)] = *v;
     } else if (run && a == "--change") {
-      std::string text;
+      std::string text, problem;
       if ((err = value(text))) return err;
-      const size_t colon = text.find(':');
-      const size_t eq = colon == std::string::npos ? std::string::npos : text.find('=', colon);
-      if (colon == std::string::npos || eq == std::string::npos || eq == colon + 1) {
-        return "--change expects TIME:NAME=VALUE, got '" + text + "'";
-      }
-      const auto time = parseFiniteNumber(text.substr(0, colon));
-      if (!time) {
-        return "--change '" + text + "': the time '" + text.substr(0, colon) +
-               "' is not a number of seconds";
-      }
-      const auto v = parseFiniteNumber(text.substr(eq + 1));
-      if (!v) {
-        return "--change '" + text + "': the value '" + text.substr(eq + 1) +
-               "' is not a finite number";
-      }
-      out.changes.push_back({*time, text.substr(colon + 1, eq - colon - 1), *v});
+      const auto change = dae::parseParameterChange(text, problem);
+      if (!change) return "--change " + problem;
+      out.changes.push_back(*change);
     } else if (a == "--no-eliminate") {
       out.eliminate = false;
     } else if (a == "--no-index-reduction") {

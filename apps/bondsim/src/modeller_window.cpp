@@ -15,6 +15,7 @@
 #include <QTabWidget>
 #include <QToolBar>
 #include <QUndoGroup>
+#include <limits>
 
 #include "arrange_edit.h"
 #include "bondsim/bondgraph/model_io.h"
@@ -79,12 +80,15 @@ ModellerWindow::ModellerWindow(QWidget* parent, const QString& libraryFolder)
                           dock(tr("Run"), run_, Qt::BottomDockWidgetArea),
                           dock(tr("Plots"), plots_, Qt::RightDockWidgetArea),
                           dock(tr("Variables"), plots_->variablesBrowser(), Qt::LeftDockWidgetArea),
-                          dock(tr("Parameters"), parameters_, Qt::RightDockWidgetArea)};
+                          dock(tr("Parameters"), parameters_, Qt::BottomDockWidgetArea)};
+  // the Parameters dock beside the Run panel: its rows are wide, the plots keep their height
+  splitDockWidget(docks[2], docks[5], Qt::Horizontal);
   // live parameters: the picks go live in the next run, their changes to the run going on
   connect(parameters_, &ParametersPanel::changeRequested, run_, &RunPanel::changeParameter);
   connect(run_, &RunPanel::modelBuilt, this,
           [this] { parameters_->setAvailable(run_->parameters()); });
   connect(run_, &RunPanel::finished, parameters_, [this] { parameters_->setRunning(false); });
+  connect(run_, &RunPanel::parameterChanged, parameters_, &ParametersPanel::showRunValue);
   connect(palette_, &PaletteWidget::itemChosen, this, [this](const QString& key) {
     // a part chosen without a place goes to the free spot nearest the middle of the view
     if (DocumentTab* t = currentTab()) {
@@ -542,7 +546,11 @@ bool ModellerWindow::run(const RunChoice& choice) {
   if (!(choice.run == t->document()->model().run))
     report(setRunSettings(*t->document(), choice.run));
   statusBar()->showMessage(tr("Running ..."));
+  if (run_->isRunning()) return false;
   run_->setLiveParameters(parameters_->liveNames());
+  // values set before the run apply at its first output time (t0), as changes that are logged
+  for (const auto& [name, value] : parameters_->changedValues())
+    run_->scheduleChange({-std::numeric_limits<double>::infinity(), name.toStdString(), value});
   if (!run_->start(*t->document(), choice)) return false;
   parameters_->setRunning(true, run_->runLiveParameters());
   for (QDockWidget* d : findChildren<QDockWidget*>()) {

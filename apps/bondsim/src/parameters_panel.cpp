@@ -60,9 +60,10 @@ void ParametersPanel::setAvailable(const std::vector<dae::ParameterValue>& param
   picker_->setEditText(typed);
   for (auto it = rows_.begin(); it != rows_.end();) {
     const std::string name = (*it)->name.toStdString();
-    const bool known = std::any_of(parameters.begin(), parameters.end(),
-                                   [&](const dae::ParameterValue& p) { return p.name == name; });
-    if (known) {
+    const auto known = std::find_if(parameters.begin(), parameters.end(),
+                                    [&](const dae::ParameterValue& p) { return p.name == name; });
+    if (known != parameters.end()) {
+      (*it)->model = known->value;  // the model's value may have been edited
       ++it;
       continue;
     }
@@ -78,6 +79,7 @@ bool ParametersPanel::pick(const QString& name) {
   if (p == available_.end() || find(name) != nullptr) return false;
   auto row = std::make_unique<Row>();
   row->name = name;
+  row->model = p->value;
   row->current = p->value;
   row->box = new QWidget;
   row->box->setObjectName("parameter:" + name);
@@ -144,6 +146,14 @@ std::vector<std::string> ParametersPanel::liveNames() const {
   return names;
 }
 
+std::vector<std::pair<QString, double>> ParametersPanel::changedValues() const {
+  std::vector<std::pair<QString, double>> changed;
+  for (const auto& r : rows_) {
+    if (r->current != r->model) changed.emplace_back(r->name, r->current);
+  }
+  return changed;
+}
+
 void ParametersPanel::setRunning(bool running, const std::vector<std::string>& live) {
   running_ = running;
   runLive_ = running ? live : std::vector<std::string>{};
@@ -158,6 +168,14 @@ bool ParametersPanel::setValue(const QString& name, double value) {
   r->value->setText(text(value));
   commit(*r, value);
   return true;
+}
+
+void ParametersPanel::showRunValue(const QString& name, double value, double time) {
+  Row* r = find(name);
+  if (r == nullptr) return;
+  r->current = value;
+  r->value->setToolTip(tr("%1 since t = %2 s of the run").arg(text(value), text(time)));
+  showValue(*r);
 }
 
 void ParametersPanel::commit(Row& row, double value) {
@@ -185,8 +203,8 @@ void ParametersPanel::updateStatus() {
     status_->setText(tr("Pick a parameter to tune it during a run."));
   } else if (!running_) {
     status_->setText(
-        tr("The next run makes these live: a change during the run applies at the "
-           "next output time. The model file is not changed."));
+        tr("The next run makes these live, from the values shown: a change during the run "
+           "applies at the next output time. The model file is not changed."));
   } else {
     QStringList waiting;
     for (const auto& r : rows_) {

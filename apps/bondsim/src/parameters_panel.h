@@ -4,6 +4,7 @@
 #include <QWidget>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bondsim/dae/compiled_model.h"
@@ -35,12 +36,18 @@ class ParametersPanel : public QWidget {
   bool pick(const QString& name);
   /// The picked names, in the order picked (CompileOptions::liveParameters of the next run).
   std::vector<std::string> liveNames() const;
+  /// The picked parameters whose value was changed away from the model's before the run
+  /// (name, value): a run applies them at its first output time.
+  std::vector<std::pair<QString, double>> changedValues() const;
   /// Marks whether a run with the picked parameters goes on (rows picked during it wait for
   /// the next run).
   void setRunning(bool running, const std::vector<std::string>& live = {});
   /// Sets `name`'s value as if typed and confirmed (one change); false if not picked or out of
   /// its range.
   bool setValue(const QString& name, double value);
+  /// Shows the value `name` took in the run (a change from the dock or scheduled), without
+  /// asking for a change; `time` [s] goes in the row's tool tip. Nothing if not picked.
+  void showRunValue(const QString& name, double value, double time);
   /// The slider of `name`'s row (nullptr if not picked).
   QSlider* slider(const QString& name) const;
   /// The value field of `name`'s row (nullptr if not picked).
@@ -60,7 +67,8 @@ class ParametersPanel : public QWidget {
     QWidget* box;
     QSlider* slider;
     QLineEdit *value, *min, *max;
-    double current;
+    double model;    ///< the model's value
+    double current;  ///< the value last set
   };
   Row* find(const QString& name);
   const Row* find(const QString& name) const;

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <optional>
 
 #include "model_document.h"
@@ -71,6 +72,8 @@ bool RunPanel::start(const ModelDocument& doc, const RunChoice& choice) {
   }
   worker_ = new SimulationWorker(doc.model(), options, viewer, this);
   worker_->setLiveParameters(live_);
+  for (auto& c : pending_) worker_->changeParameter(std::move(c));
+  pending_.clear();
   runLive_ = live_;
   powerFlow_ = {};
   source_ = &doc;
@@ -133,15 +136,23 @@ void RunPanel::stop() {
 
 bool RunPanel::changeParameter(const QString& name, double value) {
   if (worker_ == nullptr) return false;
-  worker_->changeParameter(name.toStdString(), value);
+  scheduleChange({-std::numeric_limits<double>::infinity(), name.toStdString(), value});
   return true;
+}
+
+void RunPanel::scheduleChange(dae::ParameterChange change) {
+  if (worker_ != nullptr)
+    worker_->changeParameter(std::move(change));
+  else
+    pending_.push_back(std::move(change));
 }
 
 void RunPanel::drain() {
   if (worker_ == nullptr || !plotsReady_) return;
   for (const auto& c : worker_->takeChanges()) {
-    plots_->addMarker(
-        c.time, QString("%1 = %2").arg(QString::fromStdString(c.name)).arg(c.value, 0, 'g', 6));
+    const QString name = QString::fromStdString(c.name);
+    plots_->addMarker(c.time, QString("%1 = %2").arg(name).arg(c.value, 0, 'g', 6));
+    Q_EMIT parameterChanged(name, c.value, c.time);
   }
   std::vector<coupling::RowReply> replies;
   const auto rows = worker_->takeRows(&replies);

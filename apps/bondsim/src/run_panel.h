@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bondsim/dae/compiled_model.h"
+#include "bondsim/dae/parameter_changes.h"
 #include "bondsim/dae/solver_options.h"
 #include "power_flow.h"
 #include "run_dialog.h"
@@ -40,6 +41,9 @@ class RunPanel : public QWidget {
   /// Live parameter `name` of the run going on takes `value` at its next output time; the
   /// plots mark it. False when no run goes on.
   bool changeParameter(const QString& name, double value);
+  /// Schedules a live parameter change at change.time [s] (-inf: the next output time) of the
+  /// run going on, or, before a run, of the next run (from its first output time on).
+  void scheduleChange(dae::ParameterChange change);
   /// The parameters of the model the last run built (empty before one).
   const std::vector<dae::ParameterValue>& parameters() const { return parameters_; }
   /// Asks the run to stop.
@@ -61,6 +65,8 @@ class RunPanel : public QWidget {
  Q_SIGNALS:
   /// The run ended; `ok` is false when it failed.
   void finished(bool ok);
+  /// Live parameter `name` took `value` [its units] at output time `time` [s] of the run.
+  void parameterChanged(const QString& name, double value, double time);
   /// The run's model compiled: parameters() holds its parameters.
   void modelBuilt();
   /// The viewer link changed (connecting, connected, lost, closed).
@@ -80,6 +86,7 @@ class RunPanel : public QWidget {
   QString plotProblem_;  ///< why an outputs x-y pair was left out, "" when none was
   PowerFlow powerFlow_;  ///< of the last finished run
   std::vector<std::string> live_, runLive_;      ///< for the next run, of the run going on
+  std::vector<dae::ParameterChange> pending_;    ///< scheduled for the next run
   std::vector<dae::ParameterValue> parameters_;  ///< of the model the last run built
   const ModelDocument* source_ = nullptr;        ///< what the last run ran
   QMetaObject::Connection sourceChanged_;        ///< its edits clear powerFlow_

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <limits>
 
 #include "bondsim/coupling/frame_grid.h"
 #include "bondsim/dae/model_dae.h"
@@ -48,9 +47,9 @@ std::vector<std::string> SimulationWorker::outputNames() const {
   return outputs_;
 }
 
-void SimulationWorker::changeParameter(const std::string& name, double value) {
+void SimulationWorker::changeParameter(dae::ParameterChange change) {
   std::lock_guard lock(mutex_);
-  schedule_.add({-std::numeric_limits<double>::infinity(), name, value});
+  schedule_.add(std::move(change));
 }
 
 std::vector<dae::AppliedChange> SimulationWorker::takeChanges() {

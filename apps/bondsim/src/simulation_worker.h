@@ -33,9 +33,10 @@ class SimulationWorker : public QThread {
                    QObject* parent = nullptr);
   /// The live parameters of the run (CompileOptions::liveParameters); call before start().
   void setLiveParameters(std::vector<std::string> names) { live_ = std::move(names); }
-  /// Live parameter `name` takes `value` at the next output row (thread-safe): the solver
-  /// restarts there (dae::ParameterSchedule, as `bondsim-cli run --change`).
-  void changeParameter(const std::string& name, double value);
+  /// Live parameter change.name takes change.value at the first output row at or after
+  /// change.time [s] (-inf: the next one; thread-safe): the solver restarts there
+  /// (dae::ParameterSchedule, as `bondsim-cli run --change`).
+  void changeParameter(dae::ParameterChange change);
   /// The changes applied since the last call, with their times.
   std::vector<dae::AppliedChange> takeChanges();
   /// Every change applied in the run (valid after finished).

@@ -63,9 +63,9 @@ void PlotMarkers::layout() {
     const double px = area.left() + (x - x_->min()) / span * area.width();
     items_[i].line->setLine(px, area.top(), px, area.bottom());
     const QRectF box = items_[i].text->boundingRect();
-    row = px + 3.0 < lastRight ? row + 1 : 0;
     // right of the line, or left of it near the right edge
     const double left = px + 3.0 + box.width() > area.right() ? px - 3.0 - box.width() : px + 3.0;
+    row = left < lastRight ? row + 1 : 0;
     items_[i].text->setPos(left, area.top() + 2.0 + row * box.height());
     lastRight = std::max(lastRight, left + box.width());
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,11 @@ struct ParameterChange {
   std::string name;    ///< a live parameter (CompileOptions::liveParameters), e.g. "Chassis.m"
   double value = 0.0;  ///< its new value [its units]
 };
+
+/// Reads "TIME:NAME=VALUE" (TIME in s, numbers in the C locale, e.g. "0.6:U=5"); on a bad
+/// text, nullopt and `error` says what is wrong, quoting the text ("expects TIME:NAME=VALUE, got
+/// 'x'", "'a:U=5': the time 'a' is not a number of seconds", "... is not a finite number").
+std::optional<ParameterChange> parseParameterChange(const std::string& text, std::string& error);
 
 /// A change as it was applied: the output time at which the solver restarted with it.
 struct AppliedChange {
