@@ -7,4 +7,4 @@ export QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-xcb}
 if [[ -n "${DISPLAY:-}" ]]; then
   exec "$@"
 fi
-exec xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+exec xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"

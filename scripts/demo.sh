@@ -102,7 +102,7 @@ if [[ -n "${DISPLAY:-}" ]]; then
   wait "$viewer_pid" || true
 else
   echo "demo: no display; rendering under xvfb-run, as fast as the viewer answers"
-  xvfb-run -a -s "-screen 0 1920x1080x24" env QT_XCB_GL_INTEGRATION=xcb_glx \
+  xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" env QT_XCB_GL_INTEGRATION=xcb_glx \
     "$viewer" --serve "$channel" --sessions 1 --record "$out/$name.mp4" --fps 20 \
     "${record_args[@]}" "$project" &
   viewer_pid=$!

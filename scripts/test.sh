@@ -27,7 +27,7 @@ channels_before=$(channels)
 
 status=0
 log=$root/build/ci/ctest-output.log
-xvfb-run -a -s "-screen 0 1920x1080x24" \
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" \
   env QT_XCB_GL_INTEGRATION=xcb_glx QT_QPA_PLATFORM=xcb \
   ctest --preset ci 2>&1 | tee "$log" || status=$?
 bash scripts/check-skips.sh "$log" || status=1
