@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "csv_table.h"
 #include "run_process.h"
@@ -21,18 +20,7 @@ const std::string kData = std::string(BONDSIM_SOURCE_DIR) + "/tests/apps/data/";
 const std::string kOut = std::string(BONDSIM_BINARY_DIR) + "/test-output";
 
 // the connected circle with a radius parameter r and the real scene's probe paths
-std::string circleWithRadius(const std::string& name) {
-  std::string source = readText(kData + "connected_circle.bgm");
-  source.replace(source.find("tool.x tool.y time"), 18, "base/tool.x base/tool.y time");
-  source.replace(source.find("value=\"cos(th)\""), 15, "value=\"r*cos(th)\"");
-  source.replace(source.find("value=\"sin(th)\""), 15, "value=\"r*sin(th)\"");
-  source.replace(source.find("  <document>"), 0,
-                 "  <parameter name=\"r\" value=\"1\" units=\"m\"/>\n");
-  std::filesystem::create_directories(kOut);
-  const std::string file = kOut + "/" + name + ".bgm";
-  std::ofstream(file) << source;
-  return file;
-}
+const std::string kCircle = kData + "connected_circle_radius.bgm";
 
 TEST(Bondsim3dLiveParameter, ARadiusChangedInARealtimeRunShowsWithinTwoFrames) {
   const std::string name = "live-" + std::to_string(getpid());
@@ -42,9 +30,9 @@ TEST(Bondsim3dLiveParameter, ARadiusChangedInARealtimeRunShowsWithinTwoFrames) {
                                   kOut + "/" + name + ".log");
   const std::string csv = kOut + "/" + name + ".csv";
   std::filesystem::remove(csv);
-  const auto r = runProcess(
-      BONDSIM_CLI, {"run", circleWithRadius(name), "--connect", name, "--pace", "realtime", "--fps",
-                    "20", "--viewer-timeout", "60", "--change", "1:r=2", "--out", csv});
+  const auto r =
+      runProcess(BONDSIM_CLI, {"run", kCircle, "--connect", name, "--pace", "realtime", "--fps",
+                               "20", "--viewer-timeout", "60", "--change", "1:r=2", "--out", csv});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_EQ(waitProcessFor(viewer, 60), 0) << readText(kOut + "/" + name + ".log");
   EXPECT_NE(r.output.find("20 FPS, realtime pacing"), std::string::npos) << r.output;

@@ -4,8 +4,6 @@
 // frame; a value set before a run applies from its start (the first-order lag's closed form)
 #include <unistd.h>
 
-#include <QDir>
-#include <QFile>
 #include <QLineEdit>
 #include <QProcess>
 #include <QSettings>
@@ -27,23 +25,6 @@ using namespace bondsim::modeller;
 namespace {
 
 const QString kData = BONDSIM_SOURCE_DIR "/tests/apps/data/";
-
-// tests/apps/data/connected_circle.bgm with a radius parameter r on the point's circle
-QString circleWithRadius(const QString& name) {
-  QFile in(kData + "connected_circle.bgm");
-  if (!in.open(QIODevice::ReadOnly)) return {};
-  QString source = QString::fromUtf8(in.readAll());
-  source.replace("tool.x tool.y time", "base/tool.x base/tool.y time");
-  source.replace("value=\"cos(th)\"", "value=\"r*cos(th)\"");
-  source.replace("value=\"sin(th)\"", "value=\"r*sin(th)\"");
-  source.replace("  <document>", "  <parameter name=\"r\" value=\"1\" units=\"m\"/>\n  <document>");
-  QDir().mkpath(BONDSIM_BINARY_DIR "/test-output");
-  const QString file = BONDSIM_BINARY_DIR "/test-output/" + name + ".bgm";
-  QFile out(file);
-  if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate)) return {};
-  out.write(source.toUtf8());
-  return file;
-}
 
 const bondsim::ui::PlotSeries* seriesNamed(const bondsim::ui::PlotWidget* plot,
                                            const std::string& prefix) {
@@ -75,8 +56,7 @@ class LiveParametersTest : public QObject {
 
   void aRadiusChangedDuringARealtimeRunIsMarkedLoggedAndShownInTheNextFrame() {
     const QString pipe = QString("liveparam-%1").arg(getpid());
-    const QString model = circleWithRadius(pipe);
-    QVERIFY(!model.isEmpty());
+    const QString model = kData + "connected_circle_radius.bgm";
     QProcess viewer;
     viewer.setProcessChannelMode(QProcess::MergedChannels);
     viewer.start(BONDSIM3D, {"--serve", pipe, "--sessions", "1", "--size", "320x240",
