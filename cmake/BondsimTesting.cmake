@@ -59,10 +59,14 @@ function(bondsim_add_gui_gtest name)
   set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
-# bondsim_add_qtest(<name> SOURCES ... LIBS ... LABELS ...): a QTest executable
-# (QTEST_MAIN) that needs a display, run as one ctest test
+# bondsim_add_qtest(<name> SOURCES ... LIBS ... LABELS ... [TIMEOUT seconds]): a QTest
+# executable (QTEST_MAIN) that needs a display, run as one ctest test; TIMEOUT (default 300, a
+# guard against hangs only) is its ctest TIMEOUT and QTest's watchdog for each test function
 function(bondsim_add_qtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
@@ -72,7 +76,8 @@ function(bondsim_add_qtest name)
   bondsim_target_defaults(${name})
   bondsim_add_display_test(${name} COMMAND $<TARGET_FILE:${name}> LABELS ${ARG_LABELS})
   # QTest's own watchdog (300 s by default) would abort a slow run before the ctest TIMEOUT
-  bondsim_test_timeout(timeout 300)
+  bondsim_test_timeout(timeout ${ARG_TIMEOUT})
   math(EXPR watchdog "${timeout} * 1000")
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=${watchdog}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout}
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=${watchdog}")
 endfunction()

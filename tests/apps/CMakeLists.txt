@@ -223,10 +223,13 @@ bondsim_add_qtest(bondsim_editor_test
   LABELS e2e)
 
 # scripts/modeller-images.sh takes every picture of docs/modeller.md from the apps
+# every picture of docs/modeller.md, a realtime 50 s Robotino run among them: about 130 s beside
+# a build, past 300 s beside stress-ng
 bondsim_add_qtest(modeller_images_test
   SOURCES modeller_images_test.cpp tutorial_images.cpp
   LIBS Qt6::Gui
-  LABELS e2e)
+  LABELS e2e
+  TIMEOUT 900)
 add_dependencies(modeller_images_test bondsim bondsim3d)
 # `cmake --build build/ci --target modeller-images` rewrites docs/images/modeller_*.png
 add_custom_target(modeller-images
@@ -329,14 +332,13 @@ add_dependencies(element_examples_test bondsim-cli)
 bondsim_add_qtest(bondsim_tutorial_test
   SOURCES bondsim_tutorial_test.cpp tutorial_images.cpp
   LIBS bondsim_modeller_app bondsim_video_probe
-  LABELS e2e)
+  LABELS e2e
+  TIMEOUT 900)
 target_include_directories(bondsim_tutorial_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 target_compile_definitions(bondsim_tutorial_test PRIVATE
   BONDSIM_CLI="$<TARGET_FILE:bondsim-cli>"
   BONDSIM3D="$<TARGET_FILE:bondsim3d>")
 add_dependencies(bondsim_tutorial_test bondsim-cli bondsim3d)
-bondsim_test_timeout(timeout 900)
-set_tests_properties(bondsim_tutorial_test PROPERTIES TIMEOUT ${timeout})
 # `cmake --build build/ci --target tutorial-images` rewrites docs/images/tutorial_*.png
 add_custom_target(tutorial-images
   COMMAND ${CMAKE_COMMAND} -E env BONDSIM_DOC_IMAGES=${PROJECT_SOURCE_DIR}/docs/images

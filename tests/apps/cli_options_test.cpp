@@ -33,6 +33,17 @@ TEST(CliOptions, HelpPrintsUsageAndSucceeds) {
   EXPECT_TRUE(r.err.empty());
 }
 
+TEST(CliOptions, HelpAfterACommandPrintsUsageAndSucceeds) {
+  for (const std::string command : {"info", "run", "sweep", "collect", "arrange"}) {
+    for (const std::string help : {"--help", "-h"}) {
+      const CliRun r = run({command, "model.bgm", help});
+      EXPECT_EQ(r.code, 0) << command << " " << help;
+      EXPECT_NE(r.out.find("Usage: bondsim-cli"), std::string::npos) << command;
+      EXPECT_TRUE(r.err.empty()) << r.err;
+    }
+  }
+}
+
 TEST(CliOptions, VersionPrintsTheProjectVersion) {
   const CliRun r = run({"--version"});
   EXPECT_EQ(r.code, 0);

@@ -104,6 +104,16 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     err << "bondsim-cli: unknown option '" << first << "' (see --help)\n";
     return 2;
   }
+  // `bondsim-cli COMMAND --help` is the help too (up to a `--`, after which a sweep's run
+  // options follow)
+  const bool command = first == "info" || first == "run" || first == "sweep" ||
+                       first == "collect" || first == "arrange";
+  for (std::size_t i = 1; command && i < args.size() && args[i] != "--"; ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      out << usageText();
+      return 0;
+    }
+  }
   if (first == "info" || first == "run") {
     RunOptions options;
     const std::vector<std::string> rest(args.begin() + 1, args.end());
