@@ -10,6 +10,7 @@
 
 #include "plot_loader.h"
 #include "run_process.h"
+#include "test_files.h"
 
 namespace bondsim::cli {
 namespace {
@@ -96,11 +97,12 @@ TEST(CliExecutable, LinksNoQtOpenGlChartsOrVtk) {
 }
 
 TEST(CliExecutable, DrawsAPlotThroughTheModuleBesideIt) {
-  const std::string png = ::testing::TempDir() + "cli_module_plot.png";
-  std::filesystem::remove(png);
+  // in this build's scratch folder: a fixed name in /tmp would be shared by every build and user
+  const std::string png = bondsim::testing::scratchFile(BONDSIM_BINARY_DIR, "cli_module_plot.png");
   const auto r = bondsim::testing::runProcess(
       BONDSIM_CLI, {"run", BONDSIM_SOURCE_DIR "/models/examples/rlc.bgm", "--out",
-                    ::testing::TempDir() + "cli_module_plot.csv", "--plot", png, "--quiet"});
+                    bondsim::testing::scratchFile(BONDSIM_BINARY_DIR, "cli_module_plot.csv"),
+                    "--plot", png, "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream in(png, std::ios::binary);
   char magic[8] = {};

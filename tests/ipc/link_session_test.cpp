@@ -1,8 +1,10 @@
 // full sessions between a child fake viewer (link_viewer) and this process as the simulator
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "bondsim/ipc/pacing.h"
 #include "bondsim/ipc/simulator_link.h"
@@ -19,7 +21,10 @@ using testing::PeerProcess;
 constexpr milliseconds kConnect{5000};
 
 std::string logPath(const std::string& name) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".log";
+  // in this build's folder: /tmp is shared by every build and user
+  const std::filesystem::path dir = std::filesystem::path(BONDSIM_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".log")).string();
   std::remove(path.c_str());
   return path;
 }
